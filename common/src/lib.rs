@@ -1,0 +1,20 @@
+//! The shared library of *Ray Tracing in One Weekend*: each module is what one chapter establishes
+//! and later chapters use.
+
+pub mod background;
+pub mod camera;
+pub mod cli;
+pub mod hittable;
+pub mod image;
+pub mod random;
+pub mod ray;
+pub mod render;
+pub mod sphere;
+pub mod vec3;
+
+pub use camera::Camera;
+pub use hittable::{HitRecord, Hittable, HittableList};
+pub use image::Image;
+pub use ray::Ray;
+pub use sphere::Sphere;
+pub use vec3::{Color, Point3, Vec3};

@@ -1,0 +1,93 @@
+//! Helpers shared by the workspace tests: a reviewable text summary of a rendered image.
+
+use common::image::{Gamma, Image};
+use common::render::RenderSettings;
+use std::fmt::Write;
+
+/// Columns of the thumbnail in a snapshot.
+pub const THUMB_COLS: u32 = 16;
+/// Rows of the thumbnail in a snapshot.
+pub const THUMB_ROWS: u32 = 8;
+
+/// FNV-1a, 64-bit: a digest that pins every byte without a dependency.
+#[must_use]
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The book's P3 text of an image.
+#[must_use]
+pub fn ppm_bytes(image: &Image, gamma: Gamma) -> Vec<u8> {
+    let mut out = Vec::new();
+    image.write_ppm(&mut out, gamma).expect("writing to memory");
+    out
+}
+
+/// The mean 8-bit colour of each cell of a coarse grid, top row first, as `rrggbb` hex.
+#[must_use]
+pub fn thumbnail(image: &Image, gamma: Gamma) -> String {
+    let (w, h) = (image.width(), image.height());
+    let bytes = image.to_rgb8(gamma);
+    let mut out = String::new();
+    for ty in 0..THUMB_ROWS.min(h) {
+        let (y0, y1) = (ty * h / THUMB_ROWS.min(h), (ty + 1) * h / THUMB_ROWS.min(h));
+        let cells: Vec<String> = (0..THUMB_COLS.min(w))
+            .map(|tx| {
+                let (x0, x1) = (tx * w / THUMB_COLS.min(w), (tx + 1) * w / THUMB_COLS.min(w));
+                let mut sum = [0u64; 3];
+                for y in y0..y1 {
+                    for x in x0..x1 {
+                        let k = 3 * (y * w + x) as usize;
+                        for c in 0..3 {
+                            sum[c] += u64::from(bytes[k + c]);
+                        }
+                    }
+                }
+                let n = u64::from((y1 - y0) * (x1 - x0));
+                format!("{:02x}{:02x}{:02x}", sum[0] / n, sum[1] / n, sum[2] / n)
+            })
+            .collect();
+        writeln!(out, "{}", cells.join(" ")).unwrap();
+    }
+    out
+}
+
+/// The snapshot text of a render: its settings, a digest of its PPM, and a thumbnail.
+#[must_use]
+pub fn summary(settings: &RenderSettings, image: &Image, gamma: Gamma) -> String {
+    let ppm = ppm_bytes(image, gamma);
+    format!(
+        "size: {}x{}\nsampling: {:?}\nseed: {}\ngamma: {:?}\nppm fnv1a64: {:016x}\n\
+         thumbnail {}x{} (mean 8-bit rrggbb per cell, top row first):\n{}",
+        image.width(),
+        image.height(),
+        settings.sampling,
+        settings.seed,
+        gamma,
+        fnv1a64(&ppm),
+        THUMB_COLS,
+        THUMB_ROWS,
+        thumbnail(image, gamma),
+    )
+}
+
+/// The largest difference in any channel between two P3 files of the same size, and how many
+/// channels differ at all; panics if the headers differ.
+#[must_use]
+pub fn ppm_difference(a: &[u8], b: &[u8]) -> (u32, usize) {
+    let parse = |t: &[u8]| -> Vec<u32> {
+        std::str::from_utf8(t)
+            .expect("P3 is text")
+            .split_whitespace()
+            .skip(1)
+            .map(|w| w.parse().expect("P3 numbers"))
+            .collect()
+    };
+    let (a, b) = (parse(a), parse(b));
+    assert_eq!(a[..3], b[..3], "image headers differ");
+    assert_eq!(a.len(), b.len(), "pixel counts differ");
+    let diffs = a[3..].iter().zip(&b[3..]).map(|(x, y)| x.abs_diff(*y));
+    diffs.fold((0, 0), |(max, n), d| (max.max(d), n + usize::from(d > 0)))
+}
