@@ -4,8 +4,10 @@
 pub mod background;
 pub mod camera;
 pub mod cli;
+pub mod diffuse;
 pub mod hittable;
 pub mod image;
+pub mod material;
 pub mod random;
 pub mod ray;
 pub mod render;
@@ -15,6 +17,7 @@ pub mod vec3;
 pub use camera::Camera;
 pub use hittable::{HitRecord, Hittable, HittableList};
 pub use image::Image;
+pub use material::Material;
 pub use ray::Ray;
 pub use sphere::Sphere;
 pub use vec3::{Color, Point3, Vec3};

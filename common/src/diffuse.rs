@@ -1,0 +1,35 @@
+//! Chapter 7: the direction a diffuse surface scatters a ray in.
+
+use crate::random::{Rng, random_in_unit_sphere, random_unit_vector};
+use crate::vec3::Vec3;
+
+/// How a diffuse bounce picks its direction about the unit normal N.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum Diffuse {
+    /// The book's: N plus a random point inside the unit ball. Its density is (2/π)·cos³θ, not
+    /// Lambert's cos θ/π (E[cos θ] is 0.8, not 2/3), so surfaces come out a little darker at
+    /// grazing angles; it is the default so the images match the book.
+    #[default]
+    InBall,
+    /// Exact Lambertian: N plus a random point *on* the unit sphere, cosine-distributed.
+    Lambertian,
+}
+
+impl Diffuse {
+    /// A scattered direction (not normalised) about the unit `normal`.
+    ///
+    /// Never the zero vector: if the random offset cancels the normal to within rounding, the
+    /// normal itself is returned, as the cancelled direction carries no information.
+    pub fn direction<R: Rng + ?Sized>(self, normal: Vec3, rng: &mut R) -> Vec3 {
+        let offset = match self {
+            Diffuse::InBall => random_in_unit_sphere(rng),
+            Diffuse::Lambertian => random_unit_vector(rng),
+        };
+        let direction = normal + offset;
+        if direction.length_squared() < 1e-16 {
+            normal
+        } else {
+            direction
+        }
+    }
+}
