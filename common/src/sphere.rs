@@ -142,7 +142,7 @@ mod tests {
     #[test]
     fn normals_are_unit_and_point_out() {
         let s = unit_sphere_ahead();
-        for (dx, dy) in [(0.0, 0.0), (0.2, 0.1), (-0.3, 0.25), (0.0, -0.31)] {
+        for (dx, dy) in [(0.0, 0.0), (0.2, 0.1), (-0.2, 0.15), (0.0, -0.31)] {
             let ray = Ray::new(Vec3::ZERO, Vec3::new(dx, dy, -1.0));
             let rec = s.hit(&ray, 0.0, f64::INFINITY).unwrap();
             assert_relative_eq!(rec.normal.length(), 1.0, epsilon = 1e-12);
