@@ -12,6 +12,7 @@ pub mod random;
 pub mod ray;
 pub mod render;
 pub mod sphere;
+pub mod trace;
 pub mod vec3;
 
 pub use camera::Camera;
