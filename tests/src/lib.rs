@@ -1,4 +1,8 @@
-//! Helpers shared by the workspace tests: a reviewable text summary of a rendered image.
+//! Helpers shared by the workspace tests: a reviewable text summary of a rendered image, and
+//! (in `stats`) the statistics of the accuracy tests.
+
+pub mod bins;
+pub mod stats;
 
 use common::image::{Gamma, Image};
 use common::render::RenderSettings;

@@ -1,0 +1,195 @@
+//! χ² goodness of fit of every sampler the chapters use, in the manner of Mitsuba 3 and pbrt-v4:
+//! equal-solid-angle (or equal-area, equal-volume) cells, expected counts integrated exactly per
+//! cell, sparse cells pooled, α = 0.01 with a Šidák correction across the normals tested.
+//!
+//! The default run draws 200 000 samples per test; the long run (10 million) is
+//! `cargo test --release -p weekend-tests --test sampling_chi2 -- --ignored`.
+
+use common::Vec3;
+use common::diffuse::Diffuse;
+use common::random::{
+    PixelRng, pixel_rng, random_in_unit_disk, random_in_unit_sphere, random_unit_vector, uniform,
+};
+use std::f64::consts::PI;
+use weekend_tests::bins::{SphereBins, mass};
+use weekend_tests::stats::{Chi2, chi2_test, sidak};
+
+const ALPHA: f64 = 0.01;
+const N_MU: usize = 21;
+const N_PHI: usize = 40;
+const SAMPLES: u64 = 200_000;
+const LONG: u64 = 10_000_000;
+
+/// The normals the diffuse samplers are tested about: the axes and two oblique directions.
+fn normals() -> [Vec3; 4] {
+    [
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::new(-1.0, 0.0, 0.0),
+        Vec3::new(1.0, 2.0, 3.0).normalize(),
+        Vec3::new(-0.3, -0.9, 0.1).normalize(),
+    ]
+}
+
+fn rng(k: u64) -> PixelRng {
+    pixel_rng(0xC41, k)
+}
+
+/// χ² of `diffuse` directions about `normal` against the band mass `mass`.
+fn diffuse_chi2(diffuse: Diffuse, normal: Vec3, n: u64, mass: fn(f64, f64) -> f64) -> Chi2 {
+    let mut rng = rng(normal.x.to_bits() ^ n);
+    let mut bins = SphereBins::new(normal, N_MU, N_PHI);
+    for _ in 0..n {
+        bins.add(diffuse.direction(normal, &mut rng));
+    }
+    chi2_test(&bins.counts, &bins.expected(mass))
+}
+
+fn unit_vector_chi2(n: u64) -> Chi2 {
+    let mut rng = rng(1);
+    let mut bins = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), N_MU, N_PHI);
+    for _ in 0..n {
+        bins.add(random_unit_vector(&mut rng));
+    }
+    chi2_test(&bins.counts, &bins.expected(mass::uniform))
+}
+
+/// The unit ball in cells of equal volume: 10 shells of equal r³ times the sphere's cells.
+fn ball_chi2(n: u64) -> Chi2 {
+    const SHELLS: usize = 10;
+    let mut rng = rng(2);
+    let shape = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), 11, 20);
+    let mut counts = vec![0u64; SHELLS * shape.counts.len()];
+    for _ in 0..n {
+        let p = random_in_unit_sphere(&mut rng);
+        let r3 = p.length_squared().powf(1.5);
+        let shell = ((r3 * SHELLS as f64) as usize).min(SHELLS - 1);
+        // The centre has no direction: count it in any cell of its (innermost) shell.
+        let cell = if p == Vec3::ZERO { 0 } else { shape.cell(p) };
+        counts[shell * shape.counts.len() + cell] += 1;
+    }
+    let expected = vec![n as f64 / counts.len() as f64; counts.len()];
+    chi2_test(&counts, &expected)
+}
+
+/// The unit disk in cells of equal area: 10 rings of equal r² times 24 sectors. A point off the
+/// z = 0 plane lands in an extra cell that expects nothing.
+fn disk_chi2(n: u64) -> Chi2 {
+    const RINGS: usize = 10;
+    const SECTORS: usize = 24;
+    let mut rng = rng(3);
+    let mut counts = vec![0u64; RINGS * SECTORS + 1];
+    for _ in 0..n {
+        let p = random_in_unit_disk(&mut rng);
+        let r2 = p.length_squared();
+        let cell = if p.z != 0.0 || r2 >= 1.0 {
+            RINGS * SECTORS
+        } else {
+            let ring = ((r2 * RINGS as f64) as usize).min(RINGS - 1);
+            let phi = p.y.atan2(p.x) + PI;
+            let sector = ((phi / (2.0 * PI) * SECTORS as f64) as usize).min(SECTORS - 1);
+            ring * SECTORS + sector
+        };
+        counts[cell] += 1;
+    }
+    let mut expected = vec![n as f64 / (RINGS * SECTORS) as f64; RINGS * SECTORS];
+    expected.push(0.0);
+    chi2_test(&counts, &expected)
+}
+
+fn assert_fits(what: &str, r: &Chi2, level: f64) {
+    eprintln!(
+        "{what}: χ² = {:.1} on {} dof, p = {:.3e}",
+        r.statistic, r.dof, r.p_value
+    );
+    assert_eq!(r.impossible, 0, "{what}: samples where the density is 0");
+    assert!(
+        r.p_value > level,
+        "{what}: rejected at level {level:.2e}: {r:?}"
+    );
+}
+
+#[test]
+fn random_unit_vector_is_uniform_on_the_sphere() {
+    assert_fits("unit vector", &unit_vector_chi2(SAMPLES), ALPHA);
+}
+
+#[test]
+fn random_in_unit_sphere_is_uniform_in_the_ball() {
+    assert_fits("unit ball", &ball_chi2(SAMPLES), ALPHA);
+}
+
+#[test]
+fn random_in_unit_disk_is_uniform_in_the_disk() {
+    assert_fits("unit disk", &disk_chi2(SAMPLES), ALPHA);
+}
+
+#[test]
+fn exact_lambertian_follows_cos_theta_over_pi() {
+    let level = sidak(ALPHA, normals().len() as u32);
+    for n in normals() {
+        let r = diffuse_chi2(Diffuse::Lambertian, n, SAMPLES, mass::cosine);
+        assert_fits(&format!("Lambertian about {n:?}"), &r, level);
+    }
+}
+
+#[test]
+fn books_in_ball_diffuse_is_not_lambertian_but_follows_cos_cubed() {
+    let level = sidak(ALPHA, normals().len() as u32);
+    for n in normals() {
+        // Against Lambert's law it fails, overwhelmingly (the known failure of the book).
+        let wrong = diffuse_chi2(Diffuse::InBall, n, SAMPLES, mass::cosine);
+        eprintln!(
+            "in-ball vs cos θ/π about {n:?}: χ² = {:.0} on {} dof, p = {:.1e}",
+            wrong.statistic, wrong.dof, wrong.p_value
+        );
+        assert!(
+            wrong.p_value < level,
+            "in-ball passed as Lambertian: {wrong:?}"
+        );
+        // Against its own density, (2/π)cos³θ, it passes.
+        let own = diffuse_chi2(Diffuse::InBall, n, SAMPLES, mass::cos_cubed);
+        assert_fits(&format!("in-ball vs (2/π)cos³θ about {n:?}"), &own, level);
+    }
+}
+
+#[test]
+fn the_test_rejects_a_slightly_wrong_sampler() {
+    // A uniform sphere sampler that loses 10% of the directions in one octant must fail, so the
+    // test sees more than the gross cos³ error. (Its power has limits: a 3% loss in an octant,
+    // 0.5 standard errors per cell at this count, gave p = 0.32 and passes unseen.)
+    let mut rng = rng(4);
+    let mut bins = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), N_MU, N_PHI);
+    while bins.total < SAMPLES {
+        let d = random_unit_vector(&mut rng);
+        if d.x > 0.0 && d.y > 0.0 && d.z > 0.0 && uniform(&mut rng) < 0.1 {
+            continue;
+        }
+        bins.add(d);
+    }
+    let r = chi2_test(&bins.counts, &bins.expected(mass::uniform));
+    eprintln!(
+        "10% octant loss: χ² = {:.1}, p = {:.2e}",
+        r.statistic, r.p_value
+    );
+    assert!(r.p_value < ALPHA);
+    // And a sample below the horizon of a hemisphere density fails at once.
+    let mut bins = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), N_MU, N_PHI);
+    bins.add(Vec3::new(0.0, 0.0, -1.0));
+    let r = chi2_test(&bins.counts, &bins.expected(mass::cosine));
+    assert_eq!((r.impossible, r.p_value), (1, 0.0));
+}
+
+#[test]
+#[ignore = "long: 10 million samples per test (about a minute in release)"]
+fn long_run_of_every_sampler() {
+    assert_fits("unit vector", &unit_vector_chi2(LONG), ALPHA);
+    assert_fits("unit ball", &ball_chi2(LONG), ALPHA);
+    assert_fits("unit disk", &disk_chi2(LONG), ALPHA);
+    let level = sidak(ALPHA, normals().len() as u32);
+    for n in normals() {
+        let r = diffuse_chi2(Diffuse::Lambertian, n, LONG, mass::cosine);
+        assert_fits(&format!("Lambertian about {n:?}"), &r, level);
+        let r = diffuse_chi2(Diffuse::InBall, n, LONG, mass::cos_cubed);
+        assert_fits(&format!("in-ball vs cos³ about {n:?}"), &r, level);
+    }
+}
