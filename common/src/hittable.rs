@@ -25,6 +25,31 @@ pub trait Hittable {
 
     /// The nearest hit with `t_min < t < t_max`, if any.
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, Self::Material>>;
+
+    /// The nearest hit as [`Hittable::hit`] finds it, with a bound on how far rounding may have
+    /// put its point off the true surface: a ray leaving the point offset along the normal by
+    /// more than the bound cannot hit the same surface again by error (the cure for shadow acne
+    /// at any scale; see `trace::AcneGuard::Offset`).
+    ///
+    /// The default bounds the rounding of p = o + t·d; shapes that can do better (a sphere
+    /// re-projects its point onto itself) override it.
+    fn hit_bounded(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<(HitRecord<'_, Self::Material>, f64)> {
+        let rec = self.hit(ray, t_min, t_max)?;
+        let scale = max_abs(ray.origin) + max_abs(rec.t * ray.direction);
+        Some((rec, 64.0 * f64::EPSILON * scale))
+    }
+}
+
+/// The largest coordinate of `v` in absolute value: the scale of its rounding error.
+#[inline]
+#[must_use]
+pub fn max_abs(v: Vec3) -> f64 {
+    v.x.abs().max(v.y.abs()).max(v.z.abs())
 }
 
 /// A scene as a plain list: every ray is tested against every object, and the nearest hit wins.
@@ -72,6 +97,23 @@ impl<H: Hittable> Hittable for HittableList<H> {
         }
         closest
     }
+
+    fn hit_bounded(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<(HitRecord<'_, H::Material>, f64)> {
+        let mut closest = None;
+        let mut closest_so_far = t_max;
+        for object in &self.objects {
+            if let Some((rec, bound)) = object.hit_bounded(ray, t_min, closest_so_far) {
+                closest_so_far = rec.t;
+                closest = Some((rec, bound));
+            }
+        }
+        closest
+    }
 }
 
 impl<H: Hittable + ?Sized> Hittable for Box<H> {
@@ -79,5 +121,14 @@ impl<H: Hittable + ?Sized> Hittable for Box<H> {
 
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, H::Material>> {
         (**self).hit(ray, t_min, t_max)
+    }
+
+    fn hit_bounded(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<(HitRecord<'_, H::Material>, f64)> {
+        (**self).hit_bounded(ray, t_min, t_max)
     }
 }

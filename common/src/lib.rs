@@ -2,6 +2,7 @@
 //! and later chapters use.
 
 pub mod background;
+pub mod bug;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;

@@ -63,6 +63,24 @@ impl<M> Sphere<M> {
         };
         Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
     }
+
+    /// The roots as the book computes them, kept to show where they fail: the discriminant
+    /// b² − 4ac (which cancels catastrophically when the sphere is far or huge, misclassifying
+    /// rays near its silhouette) and (−b ∓ √Δ)/2a (whose near root cancels when the ray starts
+    /// close to the surface).
+    #[must_use]
+    pub fn roots_book(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let oc = ray.origin - self.center;
+        let a = ray.direction.dot(ray.direction);
+        let b = 2.0 * oc.dot(ray.direction);
+        let c = oc.dot(oc) - self.radius * self.radius;
+        let discriminant = b * b - 4.0 * a * c;
+        if discriminant < 0.0 {
+            return None;
+        }
+        let root = discriminant.sqrt();
+        Some(((-b - root) / (2.0 * a), (-b + root) / (2.0 * a)))
+    }
 }
 
 impl<M> Hittable for Sphere<M> {
@@ -79,6 +97,20 @@ impl<M> Hittable for Sphere<M> {
             normal: (p - self.center) / self.radius,
             material: &self.material,
         })
+    }
+
+    fn hit_bounded(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(HitRecord<'_, M>, f64)> {
+        let mut rec = self.hit(ray, t_min, t_max)?;
+        // Re-project the point onto the sphere: its error then no longer depends on the error
+        // of t, only on rounding at the scale of the centre and the radius.
+        let radial = rec.p - self.center;
+        let length = radial.length();
+        if length > 0.0 {
+            rec.p = self.center + radial * (self.radius.abs() / length);
+            rec.normal = (rec.p - self.center) / self.radius;
+        }
+        let scale = crate::hittable::max_abs(self.center) + self.radius.abs();
+        Some((rec, 64.0 * f64::EPSILON * scale))
     }
 }
 

@@ -2,6 +2,8 @@
 //! (in `stats`) the statistics of the accuracy tests.
 
 pub mod bins;
+pub mod scenes;
+pub mod scripted;
 pub mod stats;
 
 use common::image::{Gamma, Image};
