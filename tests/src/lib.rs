@@ -2,6 +2,7 @@
 //! (in `stats`) the statistics of the accuracy tests.
 
 pub mod bins;
+pub mod dd;
 pub mod scenes;
 pub mod scripted;
 pub mod stats;
