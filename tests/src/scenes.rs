@@ -166,3 +166,23 @@ pub fn mean_color(image: &Image) -> Color {
     let sum = image.pixels().iter().fold(Color::ZERO, |s, &p| s + p);
     sum / image.pixels().len() as f64
 }
+
+/// The image averaged over `block` × `block` squares (linear colour): a mistake that shifts
+/// colour systematically survives the averaging, sampling noise mostly does not.
+#[must_use]
+pub fn downsample(image: &Image, block: u32) -> Image {
+    let (w, h) = (image.width() / block, image.height() / block);
+    let mut pixels = Vec::with_capacity((w * h) as usize);
+    for j in (0..h).rev() {
+        for i in 0..w {
+            let mut sum = Color::ZERO;
+            for dj in 0..block {
+                for di in 0..block {
+                    sum += image.get(i * block + di, j * block + dj);
+                }
+            }
+            pixels.push(sum / f64::from(block * block));
+        }
+    }
+    Image::from_pixels(w, h, pixels)
+}

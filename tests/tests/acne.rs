@@ -33,18 +33,17 @@ fn acne(r: f64, d: f64, guard: Guard, rays: u32) -> (u32, u32, u32) {
             u = -u;
         }
         let ray = Ray::new(Vec3::ZERO, centre + 0.99 * r * u);
-        let (p, n, t_min, out_origin, in_origin) = match guard {
+        let (n, t_min, out_origin, in_origin) = match guard {
             Guard::TMin(t) => {
                 let rec = sphere.hit(&ray, t, f64::INFINITY).expect("aimed inside");
-                (rec.p, rec.normal, t, rec.p, rec.p)
+                (rec.normal, t, rec.p, rec.p)
             }
             Guard::Offset => {
                 let (rec, bound) = sphere.hit_bounded(&ray, 0.0, f64::INFINITY).unwrap();
                 let step = 2.0 * bound * rec.normal;
-                (rec.p, rec.normal, 0.0, rec.p + step, rec.p - step)
+                (rec.normal, 0.0, rec.p + step, rec.p - step)
             }
         };
-        let _ = p;
         // Outward: any hit at all on this convex sphere is a self-hit.
         let out = Ray::new(out_origin, Diffuse::InBall.direction(n, &mut rng));
         self_hits += u32::from(sphere.hit(&out, t_min, f64::INFINITY).is_some());
@@ -114,14 +113,14 @@ fn t_min_zero_shows_acne_and_0_001_holds_only_at_the_books_scale() {
 fn scaled(k: f64) -> Scene {
     let mut s = ch07();
     for o in &mut s.world.objects {
-        o.center = o.center * k;
+        o.center *= k;
         o.radius *= k;
     }
     let c = &mut s.camera;
-    c.origin = c.origin * k;
-    c.lower_left_corner = c.lower_left_corner * k;
-    c.horizontal = c.horizontal * k;
-    c.vertical = c.vertical * k;
+    c.origin *= k;
+    c.lower_left_corner *= k;
+    c.horizontal *= k;
+    c.vertical *= k;
     s
 }
 
