@@ -11,7 +11,7 @@ use common::random::{pixel_rng, random_unit_vector};
 use common::render::RenderSettings;
 use common::trace::{AcneGuard, Tracer};
 use common::{Ray, Sphere, Vec3};
-use weekend_tests::scenes::{Scene, ch07, render_scene, rmse};
+use weekend_tests::scenes::{Scene, ch07, ch09, render_scene, rmse};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Guard {
@@ -161,4 +161,20 @@ fn the_image_does_not_depend_on_the_scenes_scale_with_the_offset() {
         offset_worst < 0.002,
         "offset image changes with scale: {offset_worst}"
     );
+}
+
+#[test]
+fn the_offset_renders_glass_as_the_book_does_at_the_books_scale() {
+    // Refracted rays must start on the inside and reflected ones on the outside: the offset
+    // picks the side from the new direction, so at the book's scale its glass matches t_min 0.001 but for rounding (2e-12 measured).
+    let settings = RenderSettings::new(40, 20).jittered(16).seed(9);
+    let tracer = |acne| Tracer {
+        acne,
+        ..Tracer::BOOK
+    };
+    let book = render_scene(&ch09(), &tracer(AcneGuard::TMin(0.001)), None, &settings);
+    let fix = render_scene(&ch09(), &tracer(AcneGuard::Offset), None, &settings);
+    let e = rmse(&book.image, Gamma::Two, &fix.image, Gamma::Two);
+    eprintln!("chapter 9 at the book's scale: RMSE offset vs t_min 0.001 {e:.2e}");
+    assert!(e < 1e-9, "{e}");
 }
