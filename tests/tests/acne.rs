@@ -166,7 +166,8 @@ fn the_image_does_not_depend_on_the_scenes_scale_with_the_offset() {
 #[test]
 fn the_offset_renders_glass_as_the_book_does_at_the_books_scale() {
     // Refracted rays must start on the inside and reflected ones on the outside: the offset
-    // picks the side from the new direction, so at the book's scale its glass matches t_min 0.001 but for rounding (2e-12 measured).
+    // picks the side from the new direction, so at the book's scale its glass matches t_min
+    // 0.001 but for rounding (2e-12 measured).
     let settings = RenderSettings::new(40, 20).jittered(16).seed(9);
     let tracer = |acne| Tracer {
         acne,
