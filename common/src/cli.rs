@@ -66,7 +66,8 @@ fn parse_threads(s: &str) -> Result<usize, String> {
     parse_bounded(s, 0, 1024).map(|n| n as usize)
 }
 
-fn parse_seed(s: &str) -> Result<u64, String> {
+/// Parses a seed: any whole number that fits in 64 bits.
+pub fn parse_seed(s: &str) -> Result<u64, String> {
     parse_bounded(s, 0, u64::MAX)
 }
 
@@ -172,9 +173,13 @@ impl ImageArgs {
             return Err(bad(format!("directory {} {what}", dir.display())));
         }
         let name = path.file_name().unwrap_or_default().to_string_lossy();
-        let temp = tempfile::Builder::new()
-            .prefix(&format!(".{name}."))
-            .suffix(".tmp")
+        let prefix = format!(".{name}.");
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(".tmp");
+        // tempfile makes private files (0600); a rendered image is an ordinary file.
+        #[cfg(unix)]
+        builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644));
+        let temp = builder
             .tempfile_in(dir)
             .map_err(|e| bad(format!("cannot write in {}: {e}", dir.display())))?;
         Ok(Output::File {

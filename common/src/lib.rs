@@ -5,6 +5,7 @@ pub mod background;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;
+pub mod drand48;
 pub mod hittable;
 pub mod image;
 pub mod material;

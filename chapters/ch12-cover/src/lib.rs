@@ -1,0 +1,52 @@
+//! Chapter 12: where next? The book's cover: hundreds of small random spheres on a huge ground
+//! sphere, three large ones in the middle, seen through the thin lens of chapter 11.
+
+pub mod scene;
+
+use common::camera::Camera;
+use common::hittable::Hittable;
+use common::material::Material;
+use common::render::{RenderSettings, Rendered, render};
+use common::trace::{MAX_DEPTH, ray_color};
+use common::vec3::{Point3, Vec3};
+
+/// The book's image size.
+pub const SIZE: (u32, u32) = (1200, 800);
+/// The book's samples per pixel.
+pub const SAMPLES: u32 = 10;
+
+// ANCHOR: camera
+/// The cover's camera for an image of `aspect` = width / height: from (13, 2, 3) towards the
+/// origin, 20° field of view, a 0.1 aperture focused 10 units away.
+#[must_use]
+pub fn camera(aspect: f64) -> Camera {
+    let lookfrom = Point3::new(13.0, 2.0, 3.0);
+    let lookat = Point3::new(0.0, 0.0, 0.0);
+    let dist_to_focus = 10.0;
+    let aperture = 0.1;
+    Camera::with_lens(
+        lookfrom,
+        lookat,
+        Vec3::new(0.0, 1.0, 0.0),
+        20.0,
+        aspect,
+        aperture,
+        dist_to_focus,
+    )
+}
+// ANCHOR_END: camera
+
+/// Renders `world` through the cover's camera with the sampling in `settings`.
+#[must_use]
+pub fn render_cover<H>(world: &H, settings: &RenderSettings) -> Rendered
+where
+    H: Hittable<Material = Material> + Sync,
+{
+    let camera = camera(f64::from(settings.width) / f64::from(settings.height));
+    // ANCHOR: sample
+    render(settings, |u, v, sampler| {
+        let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
+        ray_color(&ray, world, MAX_DEPTH, sampler)
+    })
+    // ANCHOR_END: sample
+}
