@@ -58,7 +58,7 @@ fn the_layout_leaves_drand48_where_the_book_says() {
     let mut next = || d.next_f64();
     let spheres = random_scene(&mut next, BOOK_GRID);
     assert_eq!(spheres.objects.len(), 485);
-    assert_eq!(d.next_f64(), 0.555_171_709_368_028_84);
+    assert_eq!(d.next_f64(), 0.555_171_709_368_028_8);
 }
 
 #[test]
