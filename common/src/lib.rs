@@ -6,6 +6,7 @@ pub mod bug;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;
+pub mod drand48;
 pub mod hittable;
 pub mod image;
 pub mod material;
