@@ -84,6 +84,8 @@ fn a_negative_value_before_the_gamma_square_root_is_black() {
 
 #[test]
 fn no_chapter_scene_makes_a_non_finite_sample_over_20_seeds() {
+    // Chapters 7 to 11 through the tests' copies of their scenes (the chapter crates are not
+    // on this branch yet), chapter 12 through its own crate.
     let mut samples = 0u64;
     for scene in [ch07(), ch08(), ch09(), ch10(), ch11()] {
         for seed in 0..20 {
@@ -93,6 +95,15 @@ fn no_chapter_scene_makes_a_non_finite_sample_over_20_seeds() {
             assert!(r.image.pixels().iter().all(|c| c.is_finite()));
             samples += 20 * 10 * 4;
         }
+    }
+    // Chapter 12's cover, through its own render function, at a thumbnail's size.
+    let world = ch12_cover::scene::world(ch12_cover::scene::Layout::Book);
+    for seed in 0..20 {
+        let settings = RenderSettings::new(24, 16).jittered(2).seed(seed);
+        let r = ch12_cover::render_cover(&world, &settings);
+        assert_eq!(r.stats.non_finite, 0, "cover, seed {seed}");
+        assert!(r.image.pixels().iter().all(|c| c.is_finite()));
+        samples += 24 * 16 * 2;
     }
     eprintln!("{samples} samples, all finite");
 }
