@@ -1,0 +1,36 @@
+//! Chapter 7's program: `cargo run --release -p ch07-diffuse -- -o image.png`.
+
+use ch07_diffuse::{SAMPLES, SIZE, render_diffuse};
+use common::cli::{self, ImageArgs, SamplingArgs};
+use common::diffuse::Diffuse;
+use common::image::Gamma;
+use std::process::ExitCode;
+
+/// Chapter 5's spheres as matte grey surfaces, lit by the sky.
+#[derive(clap::Parser)]
+#[command(version)]
+struct Args {
+    #[command(flatten)]
+    image: ImageArgs,
+    #[command(flatten)]
+    sampling: SamplingArgs,
+    /// How a bounce picks its direction: the book's point in the unit ball, or exact Lambertian.
+    #[arg(long, value_enum, default_value_t = Diffuse::InBall)]
+    diffuse: Diffuse,
+}
+
+// ANCHOR: main
+fn main() -> ExitCode {
+    let args: Args = cli::parse();
+    cli::exit(run(&args))
+}
+
+fn run(args: &Args) -> Result<(), cli::Error> {
+    let settings = args
+        .sampling
+        .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
+    let output = args.image.output()?;
+    let rendered = render_diffuse(args.diffuse, &settings);
+    output.write(&rendered.image, Gamma::Two)
+}
+// ANCHOR_END: main

@@ -1,0 +1,64 @@
+//! Chapter 8: materials. Each surface now decides what happens to a ray that hits it: a matte
+//! one scatters it with its albedo, a metal mirrors it, blurred by its fuzz. Paths stop after 50
+//! bounces.
+
+use common::camera::Camera;
+use common::hittable::HittableList;
+use common::material::Material;
+use common::render::{RenderSettings, Rendered, render};
+use common::sphere::Sphere;
+use common::trace::{MAX_DEPTH, ray_color};
+use common::vec3::{Color, Point3};
+
+/// The book's image size.
+pub const SIZE: (u32, u32) = (200, 100);
+/// The book's samples per pixel.
+pub const SAMPLES: u32 = 100;
+
+// ANCHOR: world
+/// The chapter's scene: a matte sphere between two metal ones, on a matte yellow ground.
+#[must_use]
+pub fn world() -> HittableList<Sphere<Material>> {
+    let mut world = HittableList::new();
+    // The book's listing gives this sphere (0.1, 0.2, 0.5), but its pictures show it pink: the
+    // pictures win, so the images match what the reader sees.
+    world.add(Sphere::with_material(
+        Point3::new(0.0, 0.0, -1.0),
+        0.5,
+        Material::lambertian(Color::new(0.8, 0.3, 0.3)),
+    ));
+    world.add(Sphere::with_material(
+        Point3::new(0.0, -100.5, -1.0),
+        100.0,
+        Material::lambertian(Color::new(0.8, 0.8, 0.0)),
+    ));
+    world.add(Sphere::with_material(
+        Point3::new(1.0, 0.0, -1.0),
+        0.5,
+        Material::metal(Color::new(0.8, 0.6, 0.2), 1.0),
+    ));
+    world.add(Sphere::with_material(
+        Point3::new(-1.0, 0.0, -1.0),
+        0.5,
+        Material::metal(Color::new(0.8, 0.8, 0.8), 0.3),
+    ));
+    world
+}
+// ANCHOR_END: world
+
+/// Renders `world` through the book's fixed camera, each path at most [`MAX_DEPTH`] bounces.
+#[must_use]
+pub fn render_world(world: &HittableList<Sphere<Material>>, settings: &RenderSettings) -> Rendered {
+    let camera = Camera::AXIS_ALIGNED;
+    // ANCHOR: sample
+    render(settings, |u, v, sampler| {
+        ray_color(&camera.get_ray(u, v), world, MAX_DEPTH, sampler)
+    })
+    // ANCHOR_END: sample
+}
+
+/// Renders the chapter's scene with the sampling in `settings`. Write it with `Gamma::Two`.
+#[must_use]
+pub fn render_metal(settings: &RenderSettings) -> Rendered {
+    render_world(&world(), settings)
+}

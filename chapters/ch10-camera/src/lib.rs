@@ -1,0 +1,97 @@
+//! Chapter 10: a positionable camera. The field of view and the image's aspect ratio size the
+//! image rectangle; lookfrom, lookat and view-up place and aim it.
+
+use common::camera::Camera;
+use common::hittable::HittableList;
+use common::material::Material;
+use common::render::{RenderSettings, Rendered, render};
+use common::sphere::Sphere;
+use common::trace::{MAX_DEPTH, ray_color};
+use common::vec3::{Color, Point3, Vec3};
+
+/// The book's image size.
+pub const SIZE: (u32, u32) = (200, 100);
+/// The book's samples per pixel.
+pub const SAMPLES: u32 = 100;
+
+/// Which of the chapter's images to draw.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Scene {
+    /// Two touching spheres, blue and red, filling a 90° field of view.
+    Fov,
+    /// Chapter 9's spheres seen from above and to the left, at a 90° field of view.
+    LookAt,
+    /// The same view zoomed in to 20°: the chapter's last image.
+    #[default]
+    Zoom,
+}
+
+// ANCHOR: fov_world
+/// The field-of-view scene: two spheres of radius cos(π/4) whose edges meet at x = 0, so at
+/// 90° the view is exactly as wide as the pair.
+#[must_use]
+pub fn fov_world() -> HittableList<Sphere<Material>> {
+    let r = std::f64::consts::FRAC_PI_4.cos();
+    let mut world = HittableList::new();
+    world.add(Sphere::with_material(
+        Point3::new(-r, 0.0, -1.0),
+        r,
+        Material::lambertian(Color::new(0.0, 0.0, 1.0)),
+    ));
+    world.add(Sphere::with_material(
+        Point3::new(r, 0.0, -1.0),
+        r,
+        Material::lambertian(Color::new(1.0, 0.0, 0.0)),
+    ));
+    world
+}
+// ANCHOR_END: fov_world
+
+/// The scene's spheres: the field-of-view pair, or chapter 9's.
+#[must_use]
+pub fn world(scene: Scene) -> HittableList<Sphere<Material>> {
+    match scene {
+        Scene::Fov => fov_world(),
+        Scene::LookAt | Scene::Zoom => ch09_dielectric::world(),
+    }
+}
+
+// ANCHOR: camera
+/// The scene's camera for an image of width/height ratio `aspect`.
+#[must_use]
+pub fn camera(scene: Scene, aspect: f64) -> Camera {
+    let lookfrom = Point3::new(-2.0, 2.0, 1.0);
+    let lookat = Point3::new(0.0, 0.0, -1.0);
+    let vup = Vec3::new(0.0, 1.0, 0.0);
+    match scene {
+        Scene::Fov => Camera::with_fov(90.0, aspect),
+        Scene::LookAt => Camera::look_at(lookfrom, lookat, vup, 90.0, aspect),
+        Scene::Zoom => Camera::look_at(lookfrom, lookat, vup, 20.0, aspect),
+    }
+}
+// ANCHOR_END: camera
+
+/// The width/height ratio of the image `settings` describe.
+#[must_use]
+pub fn aspect(settings: &RenderSettings) -> f64 {
+    f64::from(settings.width) / f64::from(settings.height)
+}
+
+/// Renders `world` through the pinhole `camera`, each path at most [`MAX_DEPTH`] bounces.
+#[must_use]
+pub fn render_world(
+    world: &HittableList<Sphere<Material>>,
+    camera: &Camera,
+    settings: &RenderSettings,
+) -> Rendered {
+    render(settings, |u, v, sampler| {
+        ray_color(&camera.get_ray(u, v), world, MAX_DEPTH, sampler)
+    })
+}
+
+/// Renders one of the chapter's images with the sampling in `settings`. Write it with
+/// `Gamma::Two`.
+#[must_use]
+pub fn render_camera(scene: Scene, settings: &RenderSettings) -> Rendered {
+    render_world(&world(scene), &camera(scene, aspect(settings)), settings)
+}
