@@ -1,0 +1,220 @@
+// An independent check of chapters 7-11: the book's path tracer in 32-bit floats, written from
+// the formulas in shared/book-scenes.md, with its own drand48-style generator (the 48-bit LCG
+// x <- 0x5DEECE66D x + 0xB mod 2^48, one stream for the whole image as the book's program has).
+//
+// Usage: book_ch07_11 SCENE NX NY SAMPLES SEED
+//   SCENE: 7, 8, 9, 10-fov, 10-look-at, 10-zoom or 11.
+// Prints, for each pixel from the top row down and left to right, the mean linear colour (before
+// gamma) and the unbiased sample variance of each channel: "r g b var_r var_g var_b".
+// Sums are kept in double so that the only float32 arithmetic is the book's own per sample.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+static uint64_t state;
+static float rnd() {
+    state = (0x5DEECE66DULL * state + 0xB) & ((1ULL << 48) - 1);
+    return float(double(state) / double(1ULL << 48));
+}
+
+struct V { float x, y, z; };
+static V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+static V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+static V operator-(V a) { return {-a.x, -a.y, -a.z}; }
+static V operator*(float t, V a) { return {t * a.x, t * a.y, t * a.z}; }
+static V operator*(V a, V b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+static float dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static float len(V a) { return std::sqrt(dot(a, a)); }
+static V unit(V a) { return (1.0f / len(a)) * a; }
+static V cross(V a, V b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+static V in_unit_sphere() {
+    V p;
+    do { p = 2.0f * V{rnd(), rnd(), rnd()} - V{1, 1, 1}; } while (dot(p, p) >= 1.0f);
+    return p;
+}
+static V in_unit_disk() {
+    V p;
+    do { p = 2.0f * V{rnd(), rnd(), 0} - V{1, 1, 0}; } while (dot(p, p) >= 1.0f);
+    return p;
+}
+
+enum Kind { NONE, MATTE, METAL, GLASS };
+struct Ball { V c; float r; Kind kind; V albedo; float param; };
+struct Hit { float t; V p, n; const Ball *b; };
+
+static bool hit(const std::vector<Ball> &w, V o, V d, float tmin, float tmax, Hit &h) {
+    bool any = false;
+    for (const Ball &b : w) {
+        V oc = o - b.c;
+        float a = dot(d, d), hb = dot(oc, d), c = dot(oc, oc) - b.r * b.r;
+        float disc = hb * hb - a * c;
+        if (disc <= 0) continue;
+        float roots[2] = {(-hb - std::sqrt(disc)) / a, (-hb + std::sqrt(disc)) / a};
+        for (float t : roots) {
+            if (t > tmin && t < tmax) {
+                tmax = t;
+                h.t = t;
+                h.p = o + t * d;
+                h.n = (1.0f / b.r) * (h.p - b.c);
+                h.b = &b;
+                any = true;
+                break;
+            }
+        }
+    }
+    return any;
+}
+
+static V sky(V d) {
+    float t = 0.5f * (unit(d).y + 1.0f);
+    return (1.0f - t) * V{1, 1, 1} + t * V{0.5f, 0.7f, 1.0f};
+}
+
+static V reflect(V v, V n) { return v - 2.0f * dot(v, n) * n; }
+
+static bool refract(V v, V n, float ratio, V &out) {
+    V u = unit(v);
+    float dt = dot(u, n);
+    float disc = 1.0f - ratio * ratio * (1.0f - dt * dt);
+    if (disc <= 0) return false;
+    out = ratio * (u - dt * n) - std::sqrt(disc) * n;
+    return true;
+}
+
+static float schlick(float cosine, float n) {
+    float r0 = (1 - n) / (1 + n);
+    r0 = r0 * r0;
+    return r0 + (1 - r0) * std::pow(1 - cosine, 5.0f);
+}
+
+// Chapter 7: no depth limit, half the light kept per bounce.
+static V color7(const std::vector<Ball> &w, V o, V d) {
+    Hit h;
+    if (!hit(w, o, d, 0.001f, 1e30f, h)) return sky(d);
+    V target = h.p + h.n + in_unit_sphere();
+    return 0.5f * color7(w, h.p, target - h.p);
+}
+
+static bool scatter(const Hit &h, V d, V &att, V &out) {
+    const Ball &b = *h.b;
+    if (b.kind == MATTE) {
+        att = b.albedo;
+        out = h.p + h.n + in_unit_sphere() - h.p;
+        return true;
+    }
+    if (b.kind == METAL) {
+        float fuzz = b.param < 1 ? b.param : 1;
+        out = reflect(unit(d), h.n) + fuzz * in_unit_sphere();
+        att = b.albedo;
+        return dot(out, h.n) > 0;
+    }
+    float n = b.param;
+    V outward, refracted;
+    float ratio, cosine;
+    att = {1, 1, 1};
+    if (dot(d, h.n) > 0) {
+        outward = -h.n;
+        ratio = n;
+        cosine = n * dot(d, h.n) / len(d);
+    } else {
+        outward = h.n;
+        ratio = 1.0f / n;
+        cosine = -dot(d, h.n) / len(d);
+    }
+    float p_reflect = refract(d, outward, ratio, refracted) ? schlick(cosine, n) : 1.0f;
+    out = rnd() < p_reflect ? reflect(d, h.n) : refracted;
+    return true;
+}
+
+static V color(const std::vector<Ball> &w, V o, V d, int depth) {
+    Hit h;
+    if (!hit(w, o, d, 0.001f, 1e30f, h)) return sky(d);
+    V att, out;
+    if (depth < 50 && scatter(h, d, att, out)) return att * color(w, h.p, out, depth + 1);
+    return {0, 0, 0};
+}
+
+struct Cam { V origin, llc, hor, ver, u, v; float lens; };
+
+static Cam look(V from, V at, V vup, float vfov, float aspect, float aperture, float focus) {
+    float hh = std::tan(vfov * float(M_PI) / 180.0f / 2.0f), hw = aspect * hh;
+    V w = unit(from - at), u = unit(cross(vup, w)), v = cross(w, u);
+    return {from, from - hw * focus * u - hh * focus * v - focus * w, 2.0f * hw * focus * u,
+            2.0f * hh * focus * v, u, v, aperture / 2.0f};
+}
+
+int main(int argc, char **argv) {
+    if (argc != 6) { std::fprintf(stderr, "usage: SCENE NX NY SAMPLES SEED\n"); return 2; }
+    const char *scene = argv[1];
+    int nx = std::atoi(argv[2]), ny = std::atoi(argv[3]), ns = std::atoi(argv[4]);
+    state = std::strtoull(argv[5], nullptr, 10);
+    std::vector<Ball> w;
+    V ground_c{0, -100.5f, -1};
+    Cam cam{{0, 0, 0}, {-2, -1, -1}, {4, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 1, 0}, 0};
+    float aspect = float(nx) / float(ny);
+    bool ch7 = !std::strcmp(scene, "7");
+    if (ch7) {
+        w = {{{0, 0, -1}, 0.5f, NONE, {}, 0}, {ground_c, 100, NONE, {}, 0}};
+    } else if (!std::strcmp(scene, "8")) {
+        w = {{{0, 0, -1}, 0.5f, MATTE, {0.8f, 0.3f, 0.3f}, 0},
+             {ground_c, 100, MATTE, {0.8f, 0.8f, 0.0f}, 0},
+             {{1, 0, -1}, 0.5f, METAL, {0.8f, 0.6f, 0.2f}, 1.0f},
+             {{-1, 0, -1}, 0.5f, METAL, {0.8f, 0.8f, 0.8f}, 0.3f}};
+    } else if (!std::strcmp(scene, "10-fov")) {
+        float r = std::cos(float(M_PI) / 4);
+        w = {{{-r, 0, -1}, r, MATTE, {0, 0, 1}, 0}, {{r, 0, -1}, r, MATTE, {1, 0, 0}, 0}};
+        float hh = std::tan(90.0f * float(M_PI) / 180.0f / 2.0f), hw = aspect * hh;
+        cam.llc = {-hw, -hh, -1};
+        cam.hor = {2 * hw, 0, 0};
+        cam.ver = {0, 2 * hh, 0};
+    } else {
+        w = {{{0, 0, -1}, 0.5f, MATTE, {0.1f, 0.2f, 0.5f}, 0},
+             {ground_c, 100, MATTE, {0.8f, 0.8f, 0.0f}, 0},
+             {{1, 0, -1}, 0.5f, METAL, {0.8f, 0.6f, 0.2f}, 0.3f},
+             {{-1, 0, -1}, 0.5f, GLASS, {}, 1.5f},
+             {{-1, 0, -1}, -0.45f, GLASS, {}, 1.5f}};
+        V up{0, 1, 0};
+        if (!std::strcmp(scene, "10-look-at")) {
+            cam = look({-2, 2, 1}, {0, 0, -1}, up, 90, aspect, 0, 1);
+        } else if (!std::strcmp(scene, "10-zoom")) {
+            cam = look({-2, 2, 1}, {0, 0, -1}, up, 20, aspect, 0, 1);
+        } else if (!std::strcmp(scene, "11")) {
+            V from{3, 3, 2}, at{0, 0, -1};
+            cam = look(from, at, up, 20, aspect, 2.0f, len(from - at));
+        } else if (std::strcmp(scene, "9")) {
+            std::fprintf(stderr, "unknown scene %s\n", scene);
+            return 2;
+        }
+    }
+    for (int j = ny - 1; j >= 0; j--) {
+        for (int i = 0; i < nx; i++) {
+            double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
+            for (int s = 0; s < ns; s++) {
+                float u = float(i + rnd()) / float(nx);
+                float v = float(j + rnd()) / float(ny);
+                // The pinhole cameras draw no lens point, as the book's before chapter 11.
+                V rd = cam.lens > 0 ? cam.lens * in_unit_disk() : V{0, 0, 0};
+                V off = rd.x * cam.u + rd.y * cam.v;
+                V o = cam.origin + off;
+                V d = cam.llc + u * cam.hor + v * cam.ver - cam.origin - off;
+                V c = ch7 ? color7(w, o, d) : color(w, o, d, 0);
+                float ch[3] = {c.x, c.y, c.z};
+                for (int k = 0; k < 3; k++) { sum[k] += ch[k]; sq[k] += double(ch[k]) * ch[k]; }
+            }
+            double m[3], var[3];
+            for (int k = 0; k < 3; k++) {
+                m[k] = sum[k] / ns;
+                var[k] = (sq[k] - ns * m[k] * m[k]) / (ns - 1);
+                if (var[k] < 0) var[k] = 0;
+            }
+            std::printf("%.9g %.9g %.9g %.9g %.9g %.9g\n", m[0], m[1], m[2], var[0], var[1],
+                        var[2]);
+        }
+    }
+}
