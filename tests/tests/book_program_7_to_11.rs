@@ -285,10 +285,11 @@ fn chapters_7_to_11_converge_to_the_books_program() {
         }
         // The standard errors are right if z² averages about 1: far above, the test would be
         // too strict; far below, too lenient.
-        assert!(
-            (0.7..1.4).contains(&mean_square),
-            "scene {scene}: mean z² is {mean_square:.3}, not about 1"
-        );
+        if !(0.7..1.4).contains(&mean_square) {
+            failures.push(format!(
+                "scene {scene}: mean z² is {mean_square:.3}, not about 1"
+            ));
+        }
     }
     assert!(
         failures.is_empty(),
