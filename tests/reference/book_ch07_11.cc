@@ -1,9 +1,10 @@
-// An independent check of chapters 7-11: the book's path tracer in 32-bit floats, written from
+// An independent check of chapters 7-12: the book's path tracer in 32-bit floats, written from
 // the formulas in shared/book-scenes.md, with its own drand48-style generator (the 48-bit LCG
 // x <- 0x5DEECE66D x + 0xB mod 2^48, one stream for the whole image as the book's program has).
 //
 // Usage: book_ch07_11 SCENE NX NY SAMPLES SEED
-//   SCENE: 7, 8, 9, 10-fov, 10-look-at, 10-zoom or 11.
+//   SCENE: 7, 8, 9, 10-fov, 10-look-at, 10-zoom, 11 or 12 (the cover, laid out from the
+//   generator at state 0 as the book's program does; SEED then restarts it for the sampling).
 // Prints, for each pixel from the top row down and left to right, the mean linear colour (before
 // gamma) and the unbiased sample variance of each channel: "r g b var_r var_g var_b".
 // Sums are kept in double so that the only float32 arithmetic is the book's own per sample.
@@ -15,10 +16,11 @@
 #include <vector>
 
 static uint64_t state;
-static float rnd() {
+static double drnd() {
     state = (0x5DEECE66DULL * state + 0xB) & ((1ULL << 48) - 1);
-    return float(double(state) / double(1ULL << 48));
+    return double(state) / double(1ULL << 48);
 }
+static float rnd() { return float(drnd()); }
 
 struct V { float x, y, z; };
 static V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
@@ -140,6 +142,36 @@ static V color(const std::vector<Ball> &w, V o, V d, int depth) {
     return {0, 0, 0};
 }
 
+// Chapter 12: the cover. Each draw is named and sequenced, in the order the book's compiler
+// evaluated the arguments (right to left), and stored as float as its classes store it.
+static std::vector<Ball> cover() {
+    std::vector<Ball> w = {{{0, -1000, 0}, 1000, MATTE, {0.5f, 0.5f, 0.5f}, 0}};
+    for (int a = -11; a < 11; a++) {
+        for (int b = -11; b < 11; b++) {
+            double m = drnd();
+            double dz = drnd();
+            double dx = drnd();
+            V c{float(a + 0.9 * dx), 0.2f, float(b + 0.9 * dz)};
+            if (len(c - V{4, 0.2f, 0}) <= 0.9f) continue;
+            if (m < 0.8) {
+                double z1 = drnd(), z2 = drnd(), y1 = drnd(), y2 = drnd(), x1 = drnd(),
+                       x2 = drnd();
+                w.push_back({c, 0.2f, MATTE, {float(x1 * x2), float(y1 * y2), float(z1 * z2)}, 0});
+            } else if (m < 0.95) {
+                double f = drnd(), z = drnd(), y = drnd(), x = drnd();
+                V albedo{float(0.5 * (1 + x)), float(0.5 * (1 + y)), float(0.5 * (1 + z))};
+                w.push_back({c, 0.2f, METAL, albedo, float(0.5 * f)});
+            } else {
+                w.push_back({c, 0.2f, GLASS, {}, 1.5f});
+            }
+        }
+    }
+    w.push_back({{0, 1, 0}, 1, GLASS, {}, 1.5f});
+    w.push_back({{-4, 1, 0}, 1, MATTE, {0.4f, 0.2f, 0.1f}, 0});
+    w.push_back({{4, 1, 0}, 1, METAL, {0.7f, 0.6f, 0.5f}, 0});
+    return w;
+}
+
 struct Cam { V origin, llc, hor, ver, u, v; float lens; };
 
 static Cam look(V from, V at, V vup, float vfov, float aspect, float aperture, float focus) {
@@ -173,6 +205,13 @@ int main(int argc, char **argv) {
         cam.llc = {-hw, -hh, -1};
         cam.hor = {2 * hw, 0, 0};
         cam.ver = {0, 2 * hh, 0};
+    } else if (!std::strcmp(scene, "12")) {
+        uint64_t seed = state;
+        state = 0;
+        w = cover();
+        if (w.size() != 485) { std::fprintf(stderr, "cover has %zu spheres\n", w.size()); return 1; }
+        state = seed;
+        cam = look({13, 2, 3}, {0, 0, 0}, {0, 1, 0}, 20, aspect, 0.1f, 10);
     } else {
         w = {{{0, 0, -1}, 0.5f, MATTE, {0.1f, 0.2f, 0.5f}, 0},
              {ground_c, 100, MATTE, {0.8f, 0.8f, 0.0f}, 0},

@@ -1,4 +1,4 @@
-//! Chapters 7 to 11 converge to the image the book's own program converges to.
+//! Chapters 7 to 12 converge to the image the book's own program converges to.
 //!
 //! The reference is an independent program in 32-bit floats with a drand48-style generator
 //! (tests/reference/book_ch07_11.cc, compiled here), written from the book's formulas. Both
@@ -8,6 +8,7 @@
 //! them must stay below a threshold that all of them together cross by chance with probability
 //! 1e-3 (Šidák's correction). The images are seeded, so the outcome is fixed, not flaky.
 
+use ch12_cover::scene::Layout;
 use common::camera::Camera;
 use common::diffuse::Diffuse;
 use common::hittable::HittableList;
@@ -33,7 +34,7 @@ const FAMILY_ALPHA: f64 = 1e-3;
 const ROUNDING: f64 = 1e-6;
 
 /// The scenes, as the reference program names them.
-const SCENES: [&str; 7] = ["7", "8", "9", "10-fov", "10-look-at", "10-zoom", "11"];
+const SCENES: [&str; 8] = ["7", "8", "9", "10-fov", "10-look-at", "10-zoom", "11", "12"];
 
 /// Each pixel's mean colour and the unbiased variance of its samples, top row first.
 struct Moments {
@@ -217,6 +218,13 @@ fn our_scene(scene: &str, diffuse: Diffuse) -> Moments {
             assert_is_the_chapter("ch11", chapter, through_lens(camera, &world));
             ours(&chapter(&s), through_lens(camera, &world))
         }
+        "12" => {
+            let world = ch12_cover::scene::world(Layout::Book);
+            let camera = ch12_cover::camera(aspect);
+            let chapter = |s: &RenderSettings| ch12_cover::render_cover(&world, s).image;
+            assert_is_the_chapter("ch12", chapter, through_lens(camera, &world));
+            ours(&chapter(&s), through_lens(camera, &world))
+        }
         _ => unreachable!("no scene {scene}"),
     }
 }
@@ -317,5 +325,16 @@ fn the_comparison_is_sensitive() {
     assert!(
         max > threshold,
         "fuzz 0 passes for the book's 0.3: |z| {max:.2}"
+    );
+    // Nor may a cover with another layout of the same kind of spheres: it looks alike, but it is
+    // not the book's.
+    let world = ch12_cover::scene::world(Layout::Seeded(1));
+    let camera = ch12_cover::camera(f64::from(WIDTH) / f64::from(HEIGHT));
+    let chapter = ch12_cover::render_cover(&world, &settings()).image;
+    let (max, _) = agreement(&ours(&chapter, through_lens(camera, &world)), "12");
+    eprintln!("the cover with another layout: largest |z| {max:.2}");
+    assert!(
+        max > threshold,
+        "another layout passes for the book's cover: |z| {max:.2}"
     );
 }
