@@ -1,16 +1,20 @@
-//! Chapter 1: the command line every chapter shares, and writing its image safely.
+//! Chapter 1: the command line every chapter shares.
 //!
 //! A user's mistake is one line on stderr naming the flag, the value and what is allowed, and
-//! exit status 2. Files are written to a temporary name beside the target and renamed into place,
-//! so a failed render never leaves half an image or clobbers a good one.
+//! exit status 2, before any work is done. SIGINT or SIGTERM stop a render cleanly (status 130
+//! or 143); see `interrupt` and `output`.
 
-use crate::image::{Format, Gamma, Image};
+use crate::interrupt::{self, signal_name};
+pub use crate::output::Output;
 use crate::render::{RenderSettings, Sampling};
-use clap::Parser;
+use crate::shard::Shard;
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::{ArgAction, ArgMatches, Parser};
+use std::ffi::OsString;
 use std::fmt;
-use std::io::{self, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::OnceLock;
 
 /// The largest width or height accepted.
 pub const MAX_SIDE: u32 = 65_536;
@@ -45,6 +49,9 @@ pub struct SamplingArgs {
     /// Seed of the sampling noise; the same seed gives the same image.
     #[arg(long, default_value_t = 0, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
+    /// Render shard K of N (e.g. 3/8) to a .pfm with its own random stream; `merge` averages them.
+    #[arg(long, value_name = "K/N", value_parser = Shard::parse, allow_negative_numbers = true)]
+    pub shard: Option<Shard>,
 }
 
 fn parse_bounded(s: &str, lo: u64, hi: u64) -> Result<u64, String> {
@@ -77,42 +84,171 @@ pub enum Error {
     Usage(String),
     /// The work itself failed (a write error, say): exit status 1.
     Failed(String),
+    /// A signal stopped the work, and `what` says what was left undone: exit status 128 + signal.
+    Interrupted {
+        /// The signal's number.
+        signal: i32,
+        /// What was not written, in a few words.
+        what: String,
+    },
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Usage(m) | Error::Failed(m) => write!(f, "error: {m}"),
+            Error::Interrupted { signal, what } => {
+                write!(f, "interrupted by {}: {what}", signal_name(*signal))
+            }
         }
     }
 }
 
 impl std::error::Error for Error {}
 
-/// Parses the command line into `A`; on a mistake prints one line and exits with status 2.
+/// Flags that do not change the picture, or that a merge checks itself: left out of the scene.
+const NOT_SCENE: [&str; 7] = [
+    "output", "width", "height", "threads", "samples", "seed", "shard",
+];
+
+static SCENE: OnceLock<String> = OnceLock::new();
+
+/// What this process renders, as recorded beside its shards: the program, its version and the
+/// flags that change the picture (`ch05-normals 0.1.0 --scene world`). Set by [`parse`].
 #[must_use]
-pub fn parse<A: Parser>() -> A {
-    parse_from(std::env::args_os())
+pub fn scene() -> String {
+    SCENE.get().cloned().unwrap_or_else(|| "unnamed".into())
 }
 
-/// [`parse`] over given arguments (the first is the program's name).
+/// Parses the command line into `A`; on a mistake prints one line and exits with status 2.
+///
+/// It also makes SIGINT and SIGTERM stop the render cleanly, and records the [`scene`].
+#[must_use]
+pub fn parse<A: Parser>() -> A {
+    interrupt::install();
+    let (args, scene) = parse_or_exit(std::env::args_os());
+    let _ = SCENE.set(scene);
+    args
+}
+
+/// [`parse`] over given arguments (the first is the program's name), without the signals.
 #[must_use]
 pub fn parse_from<A, I, T>(args: I) -> A
 where
     A: Parser,
     I: IntoIterator<Item = T>,
-    T: Into<std::ffi::OsString> + Clone,
+    T: Into<OsString> + Clone,
 {
-    match A::try_parse_from(args) {
-        Ok(a) => a,
-        Err(e) if !e.use_stderr() => e.exit(), // --help and --version: print, exit 0
-        Err(e) => {
-            let rendered = e.render().to_string();
-            let line = rendered.lines().next().unwrap_or("error: bad arguments");
+    parse_or_exit(args).0
+}
+
+fn parse_or_exit<A, I, T>(args: I) -> (A, String)
+where
+    A: Parser,
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    match try_parse_from(args) {
+        Ok(parsed) => parsed,
+        Err(line) => {
             eprintln!("{line}");
             std::process::exit(2);
         }
     }
+}
+
+/// Parses arguments into `A` and its [`scene`], or the one error line to print.
+/// `--help` and `--version` print and exit 0 here.
+pub fn try_parse_from<A, I, T>(args: I) -> Result<(A, String), String>
+where
+    A: Parser,
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let mut cmd = A::command();
+    let parsed = cmd.try_get_matches_from_mut(args).and_then(|m| {
+        // Read before `from_arg_matches` takes the values out.
+        let checked = check_conflicts(&m).map(|()| scene_of(&cmd, &m));
+        A::from_arg_matches(&m).map(|a| checked.map(|scene| (a, scene)))
+    });
+    match parsed {
+        Ok(checked) => checked,
+        Err(e) if !e.use_stderr() => e.exit(), // --help and --version: print, exit 0
+        Err(e) => Err(one_line(&e.format(&mut cmd))),
+    }
+}
+
+/// Clap's first line, with what its later lines add (the allowed values, a likely spelling).
+fn one_line(e: &clap::Error) -> String {
+    let rendered = e.render().to_string();
+    let mut line = rendered
+        .lines()
+        .next()
+        .unwrap_or("error: bad arguments")
+        .trim_end()
+        .to_owned();
+    if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
+        && !values.is_empty()
+    {
+        line += &format!("; allowed: {}", values.join(", "));
+    }
+    if let Some(ContextValue::String(arg)) = e.get(ContextKind::SuggestedArg) {
+        line += &format!("; did you mean '{arg}'?");
+    }
+    match e.kind() {
+        ErrorKind::MissingRequiredArgument => {
+            if let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg) {
+                line += &format!(" {}", missing.join(", "));
+            }
+        }
+        ErrorKind::UnknownArgument if e.get(ContextKind::SuggestedArg).is_none() => {
+            line += "; --help lists the flags this program takes";
+        }
+        ErrorKind::ArgumentConflict => line += "; give each flag once",
+        _ => {}
+    }
+    line
+}
+
+/// Flags that are each fine but not together.
+fn check_conflicts(m: &ArgMatches) -> Result<(), String> {
+    let Ok(Some(shard)) = m.try_get_one::<Shard>("shard") else {
+        return Ok(());
+    };
+    let output = m.try_get_one::<PathBuf>("output").ok().flatten();
+    let is_pfm = output
+        .and_then(|p| p.extension())
+        .is_some_and(|e| e.eq_ignore_ascii_case("pfm"));
+    if is_pfm {
+        return Ok(());
+    }
+    let given = output.map_or("stdout".to_owned(), |p| format!("'{}'", p.display()));
+    Err(format!(
+        "error: --shard {shard} writes the linear colour for `merge`: it needs --output \
+         ending in .pfm, not {given}"
+    ))
+}
+
+/// The program, its version and each flag that changes the picture, with its value.
+fn scene_of(cmd: &clap::Command, m: &ArgMatches) -> String {
+    let mut scene = cmd.get_name().to_owned();
+    if let Some(version) = cmd.get_version() {
+        scene += &format!(" {version}");
+    }
+    for arg in cmd.get_arguments() {
+        let id = arg.get_id().as_str();
+        let counts = matches!(arg.get_action(), ArgAction::Set | ArgAction::Append)
+            || matches!(arg.get_action(), ArgAction::SetTrue | ArgAction::SetFalse);
+        if NOT_SCENE.contains(&id) || !counts {
+            continue;
+        }
+        if let Ok(Some(raw)) = m.try_get_raw(id) {
+            let values: Vec<String> = raw.map(|v| v.to_string_lossy().into_owned()).collect();
+            let name = arg.get_long().unwrap_or(id);
+            scene += &format!(" --{name} {}", values.join(","));
+        }
+    }
+    scene
 }
 
 /// Turns a chapter's result into its exit status, printing the error line if there is one.
@@ -124,6 +260,8 @@ pub fn exit(result: Result<(), Error>) -> ExitCode {
             ExitCode::from(match e {
                 Error::Usage(_) => 2,
                 Error::Failed(_) => 1,
+                // The shell's convention for a death by signal, so scripts see the same status.
+                Error::Interrupted { signal, .. } => u8::try_from(128 + signal).unwrap_or(1),
             })
         }
     }
@@ -142,46 +280,13 @@ impl ImageArgs {
         }
         let mut settings = RenderSettings::new(w, h).threads(self.threads);
         settings.report = true;
+        settings.interrupt = interrupt::installed();
         Ok(settings)
     }
 
     /// Checks the output path before any work is done, and reserves a temporary file beside it.
     pub fn output(&self) -> Result<Output, Error> {
-        let Some(path) = &self.output else {
-            return Ok(Output::Stdout);
-        };
-        let bad = |why: String| Error::Usage(format!("--output {}: {why}", path.display()));
-        let format = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .and_then(Format::from_extension)
-            .ok_or_else(|| bad("unknown extension; use .ppm, .png or .pfm".into()))?;
-        if path.is_dir() {
-            return Err(bad("is a directory; name a file".into()));
-        }
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        if !dir.is_dir() {
-            let what = if dir.exists() {
-                "is not a directory"
-            } else {
-                "does not exist"
-            };
-            return Err(bad(format!("directory {} {what}", dir.display())));
-        }
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        let temp = tempfile::Builder::new()
-            .prefix(&format!(".{name}."))
-            .suffix(".tmp")
-            .tempfile_in(dir)
-            .map_err(|e| bad(format!("cannot write in {}: {e}", dir.display())))?;
-        Ok(Output::File {
-            path: path.clone(),
-            format,
-            temp,
-        })
+        Output::reserve(self.output.as_deref(), "--output")
     }
 }
 
@@ -199,50 +304,7 @@ impl SamplingArgs {
     pub fn apply(&self, mut settings: RenderSettings, samples: u32) -> RenderSettings {
         settings.sampling = self.sampling(samples);
         settings.seed = self.seed;
+        settings.shard = self.shard;
         settings
-    }
-}
-
-/// Where a finished image goes.
-#[derive(Debug)]
-pub enum Output {
-    /// The book's P3 text on stdout.
-    Stdout,
-    /// A file, written first to `temp` beside it and renamed into place.
-    File {
-        /// The final path.
-        path: PathBuf,
-        /// The format its extension names.
-        format: Format,
-        /// The temporary file, deleted if it is dropped before the rename.
-        temp: tempfile::NamedTempFile,
-    },
-}
-
-impl Output {
-    /// Writes the image; a file appears at its path complete or not at all.
-    pub fn write(self, image: &Image, gamma: Gamma) -> Result<(), Error> {
-        match self {
-            Output::Stdout => {
-                let stdout = io::stdout().lock();
-                match image.write_ppm(stdout, gamma) {
-                    // A reader that stopped early (`| head`) is not a failure of ours.
-                    Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
-                    r => r.map_err(|e| Error::Failed(format!("writing to stdout: {e}"))),
-                }
-            }
-            Output::File {
-                path,
-                format,
-                mut temp,
-            } => {
-                let failed =
-                    |e: io::Error| Error::Failed(format!("writing {}: {e}", path.display()));
-                image.write(&mut temp, format, gamma).map_err(failed)?;
-                temp.flush().map_err(failed)?;
-                temp.persist(&path).map_err(|e| failed(e.error))?;
-                Ok(())
-            }
-        }
     }
 }

@@ -1,7 +1,8 @@
 //! Chapter 1: the image, a buffer of linear colours, and the formats it is written in.
 
+use crate::shard::Sampled;
 use crate::vec3::Color;
-use std::io::{self, Write};
+use std::io::{self, Read, Write};
 
 /// How linear colour becomes the numbers in an 8-bit file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,12 +36,14 @@ pub fn to_byte(c: f64) -> u8 {
     (255.99 * c) as u8
 }
 
-/// A width × height grid of linear colours, stored top row first (the order files are written in).
+/// A width × height grid of linear colours, stored top row first (the order files are written in),
+/// and how they were sampled, if they were.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
     width: u32,
     height: u32,
     pixels: Vec<Color>,
+    sampled: Option<Sampled>,
 }
 
 /// The file formats an image can be written in.
@@ -80,7 +83,21 @@ impl Image {
             width,
             height,
             pixels,
+            sampled: None,
         }
+    }
+
+    /// The same image, recording how its pixels were sampled (written beside a `.pfm`).
+    #[must_use]
+    pub fn with_sampled(mut self, sampled: Option<Sampled>) -> Image {
+        self.sampled = sampled;
+        self
+    }
+
+    /// How the pixels were sampled, if the render sampled them.
+    #[must_use]
+    pub fn sampled(&self) -> Option<&Sampled> {
+        self.sampled.as_ref()
     }
 
     /// The width in pixels (the book's `nx`).
@@ -157,6 +174,73 @@ impl Image {
         out.flush()
     }
 
+    /// Reads a Portable Float Map (colour `PF` or grey `Pf`, either byte order); the error says
+    /// in a few words what is wrong. The data must be exactly width × height pixels.
+    pub fn read_pfm<R: Read>(mut input: R) -> Result<Image, String> {
+        let mut bytes = Vec::new();
+        input
+            .read_to_end(&mut bytes)
+            .map_err(|e| format!("cannot read: {e}"))?;
+        // Header: four whitespace-separated words, then exactly one whitespace byte.
+        let mut at = 0;
+        let mut word = || {
+            while bytes.get(at).is_some_and(u8::is_ascii_whitespace) {
+                at += 1;
+            }
+            let start = at;
+            while bytes.get(at).is_some_and(|b| !b.is_ascii_whitespace()) {
+                at += 1;
+            }
+            let w = std::str::from_utf8(&bytes[start..at]).unwrap_or("");
+            at += 1;
+            w.to_owned()
+        };
+        let channels = match word().as_str() {
+            "PF" => 3,
+            "Pf" => 1,
+            _ => return Err("not a PFM file (it does not start with PF or Pf)".into()),
+        };
+        let (w, h, scale) = (word(), word(), word());
+        let (Ok(width), Ok(height)) = (w.parse::<u32>(), h.parse::<u32>()) else {
+            return Err(format!("bad PFM size '{w} {h}'"));
+        };
+        let scale: f32 = match scale.parse() {
+            Ok(s) if s != 0.0 && f32::is_finite(s) => s,
+            _ => return Err(format!("bad PFM scale '{scale}'")),
+        };
+        let want = u64::from(width) * u64::from(height) * channels * 4;
+        let data = bytes.get(at..).unwrap_or_default();
+        if width == 0 || height == 0 || data.len() as u64 != want {
+            return Err(format!(
+                "a {width}x{height} PFM needs {want} bytes of data; it has {}",
+                data.len()
+            ));
+        }
+        let floats = data.chunks_exact(4).map(|b| {
+            let b = [b[0], b[1], b[2], b[3]];
+            // A negative scale marks little-endian data; its size is a factor, usually 1.
+            let v = if scale < 0.0 {
+                f32::from_le_bytes(b)
+            } else {
+                f32::from_be_bytes(b)
+            };
+            f64::from(v * scale.abs())
+        });
+        let values: Vec<f64> = floats.collect();
+        let row_len = width as usize * channels as usize;
+        // Rows are stored bottom first; the image keeps the top first.
+        let pixels = values
+            .chunks_exact(row_len)
+            .rev()
+            .flat_map(|row| row.chunks_exact(channels as usize))
+            .map(|c| match c {
+                [r, g, b] => Color::new(*r, *g, *b),
+                _ => Color::splat(c[0]),
+            })
+            .collect();
+        Ok(Image::from_pixels(width, height, pixels))
+    }
+
     /// Writes the image in `format`; `gamma` applies to the 8-bit formats only.
     pub fn write<W: Write>(&self, out: W, format: Format, gamma: Gamma) -> io::Result<()> {
         match format {
@@ -220,6 +304,23 @@ mod tests {
             .collect();
         assert_eq!(&floats[..6], &[0.0, 0.0, 1.0, 1.0, 1.0, 1.0]);
         assert_eq!(floats.len(), 12);
+    }
+
+    #[test]
+    fn pfm_round_trips_and_bad_files_are_refused() {
+        let mut out = Vec::new();
+        two_by_two().write_pfm(&mut out).unwrap();
+        assert_eq!(Image::read_pfm(&out[..]), Ok(two_by_two()));
+        // Big-endian, grey, scaled by 2.
+        let mut grey = b"Pf\n2 1\n2.0\n".to_vec();
+        for v in [0.25f32, 1.5] {
+            grey.extend_from_slice(&v.to_be_bytes());
+        }
+        let g = Image::read_pfm(&grey[..]).unwrap();
+        assert_eq!(g.get(1, 0), Color::splat(3.0));
+        assert!(Image::read_pfm(&out[..out.len() - 1]).is_err());
+        assert!(Image::read_pfm(&b"P3\n2 2\n255\n"[..]).is_err());
+        assert!(Image::read_pfm(&b"PF\n2 x\n-1.0\n"[..]).is_err());
     }
 
     #[test]

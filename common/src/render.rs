@@ -4,7 +4,9 @@
 //! so the image does not depend on how rows are shared between threads.
 
 use crate::image::Image;
-use crate::random::{PixelRng, pixel_rng, uniform};
+use crate::interrupt::Interrupt;
+use crate::random::{PixelRng, pixel_rng, shard_seed, uniform};
+use crate::shard::{Sampled, Shard};
 use crate::vec3::Color;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -49,6 +51,10 @@ pub struct RenderSettings {
     pub threads: usize,
     /// Whether to draw a progress bar (on a terminal only) and print a statistics line on stderr.
     pub report: bool,
+    /// The shard this render is, if it is one: its samples come from a stream of its own.
+    pub shard: Option<Shard>,
+    /// A flag that stops the render between samples when raised (by SIGINT, say).
+    pub interrupt: Option<Interrupt>,
 }
 
 impl RenderSettings {
@@ -63,6 +69,8 @@ impl RenderSettings {
             seed: 0,
             threads: 0,
             report: false,
+            shard: None,
+            interrupt: None,
         }
     }
 
@@ -77,6 +85,36 @@ impl RenderSettings {
     #[must_use]
     pub fn seed(mut self, seed: u64) -> RenderSettings {
         self.seed = seed;
+        self
+    }
+
+    /// The seed every pixel's generator derives from: the seed, or the shard's own stream.
+    #[must_use]
+    pub fn stream(&self) -> u64 {
+        match self.shard {
+            None => self.seed,
+            Some(shard) => shard_seed(self.seed, shard.index),
+        }
+    }
+
+    /// What the image will record of its sampling: none for the book's unsampled chapters.
+    #[must_use]
+    pub fn sampled(&self) -> Option<Sampled> {
+        match self.sampling {
+            Sampling::PixelCorner => None,
+            Sampling::Jittered { samples } => Some(Sampled {
+                samples: samples.into(),
+                seed: Some(self.seed),
+                shard: self.shard,
+                streams: vec![self.stream()],
+            }),
+        }
+    }
+
+    /// The same settings as shard `shard`.
+    #[must_use]
+    pub fn shard(mut self, shard: Shard) -> RenderSettings {
+        self.shard = Some(shard);
         self
     }
 
@@ -113,6 +151,8 @@ pub struct RenderStats {
     pub non_finite: u64,
     /// Wall time of the render.
     pub elapsed: Duration,
+    /// Whether the interrupt flag stopped the render early: its image is then incomplete.
+    pub interrupted: bool,
 }
 
 impl RenderStats {
@@ -123,7 +163,7 @@ impl RenderStats {
     }
 }
 
-/// A rendered image and what rendering it measured.
+/// A rendered image and what rendering it measured; check `stats.interrupted` before using it.
 #[derive(Clone, Debug)]
 pub struct Rendered {
     /// The linear image.
@@ -160,17 +200,24 @@ where
             })
             .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1))
     });
+    let interrupted = settings
+        .interrupt
+        .as_ref()
+        .is_some_and(Interrupt::is_raised);
     let stats = RenderStats {
         rays,
         non_finite,
         elapsed: start.elapsed(),
+        interrupted,
     };
     progress.finish_and_clear();
-    if settings.report {
+    // An interrupted render's one line is the error its writer reports, not statistics.
+    if settings.report && !interrupted {
         eprintln!("{}", stats_line(settings, &stats));
     }
+    let image = Image::from_pixels(settings.width, settings.height, pixels);
     Rendered {
-        image: Image::from_pixels(settings.width, settings.height, pixels),
+        image: image.with_sampled(settings.sampled()),
         stats,
     }
 }
@@ -183,15 +230,26 @@ where
     let (nx, ny) = (settings.width as f64, settings.height as f64);
     let (mut rays, mut non_finite) = (0, 0);
     let width = out.len();
+    let stream = settings.stream();
+    let stopped = || {
+        settings
+            .interrupt
+            .as_ref()
+            .is_some_and(Interrupt::is_raised)
+    };
     for (i, pixel) in out.iter_mut().enumerate() {
         let index = (j * width + i) as u64;
         let mut sampler = Sampler {
-            rng: pixel_rng(settings.seed, index),
+            rng: pixel_rng(stream, index),
             rays: 0,
         };
         let mut sum = Color::ZERO;
         let mut finite = 0u32;
         for _ in 0..settings.sampling.samples() {
+            // Polled every sample, so even one pixel of millions of samples stops promptly.
+            if stopped() {
+                return (rays, non_finite);
+            }
             let (du, dv) = match settings.sampling {
                 Sampling::PixelCorner => (0.0, 0.0),
                 Sampling::Jittered { .. } => (uniform(&mut sampler.rng), uniform(&mut sampler.rng)),
@@ -241,12 +299,14 @@ pub fn stats_line(settings: &RenderSettings, stats: &RenderStats) -> String {
         stats.rays,
         stats.mrays_per_second(),
     );
-    if stats.non_finite > 0 {
-        line.push_str(&format!(
-            ", {} non-finite samples left out",
-            stats.non_finite
-        ));
+    if let Some(shard) = settings.shard {
+        line.push_str(&format!(", shard {shard}"));
     }
+    // Always said, so a clean render is seen to be clean.
+    line.push_str(&format!(
+        ", {} non-finite samples left out",
+        stats.non_finite
+    ));
     line
 }
 
@@ -293,5 +353,37 @@ mod tests {
         });
         assert!(r.stats.non_finite > 0);
         assert!(r.image.pixels().iter().all(|c| c.is_finite()));
+    }
+
+    #[test]
+    fn a_raised_interrupt_stops_the_render_before_it_samples() {
+        let flag = Interrupt::new();
+        let mut settings = RenderSettings::new(8, 4).jittered(1000);
+        settings.interrupt = Some(flag.clone());
+        flag.raise(crate::interrupt::SIGINT);
+        let r = render(&settings, |_, _, s| {
+            s.count_ray();
+            Color::ONE
+        });
+        assert!(r.stats.interrupted);
+        assert_eq!(r.stats.rays, 0);
+        settings.interrupt = Some(Interrupt::new());
+        assert!(!render(&settings, |_, _, _| Color::ONE).stats.interrupted);
+    }
+
+    #[test]
+    fn shards_sample_streams_of_their_own() {
+        let base = RenderSettings::new(3, 2).jittered(4).seed(5);
+        let noise = |s: &RenderSettings| render(s, |_, _, p| Color::splat(uniform(&mut p.rng)));
+        let plain = noise(&base).image;
+        let zero = noise(&base.clone().shard(Shard { index: 0, count: 2 })).image;
+        let one = noise(&base.clone().shard(Shard { index: 1, count: 2 })).image;
+        assert_ne!(plain.pixels(), zero.pixels());
+        assert_ne!(zero.pixels(), one.pixels());
+        let again = noise(&base.clone().shard(Shard { index: 1, count: 2 })).image;
+        assert_eq!(one, again);
+        let sampled = one.sampled().unwrap();
+        assert_eq!((sampled.samples, sampled.seed), (4, Some(5)));
+        assert_eq!(sampled.streams, vec![shard_seed(5, 1)]);
     }
 }

@@ -91,3 +91,67 @@ pub fn ppm_difference(a: &[u8], b: &[u8]) -> (u32, usize) {
     let diffs = a[3..].iter().zip(&b[3..]).map(|(x, y)| x.abs_diff(*y));
     diffs.fold((0, 0), |(max, n), d| (max.max(d), n + usize::from(d > 0)))
 }
+
+/// The path of a workspace binary, built on first use in the profile these tests run in.
+///
+/// `cargo test` builds the binaries of only the package under test, so the chapters' and
+/// `merge` are built here, once per test process, sharing the test build's dependencies.
+#[must_use]
+pub fn binary(name: &str) -> std::path::PathBuf {
+    static PROFILE_DIR: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    let dir = PROFILE_DIR.get_or_init(|| {
+        // target/<profile>/deps/<this test>
+        let exe = std::env::current_exe().expect("the test's own path");
+        let profile_dir = exe.parent().and_then(std::path::Path::parent).unwrap();
+        let profile = match profile_dir.file_name().and_then(|n| n.to_str()) {
+            Some("release") => "release",
+            _ => "test",
+        };
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .unwrap();
+        let out = std::process::Command::new(cargo)
+            .current_dir(root)
+            .args(["build", "--quiet", "--profile", profile, "--bins"])
+            .args([
+                "-p",
+                "common",
+                "-p",
+                "ch01-output-image",
+                "-p",
+                "ch05-normals",
+            ])
+            .args(["-p", "ch06-antialiasing", "--target-dir"])
+            .arg(profile_dir.parent().unwrap())
+            .output()
+            .expect("running cargo build");
+        assert!(
+            out.status.success(),
+            "cargo build failed:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        profile_dir.to_owned()
+    });
+    dir.join(format!("{name}{}", std::env::consts::EXE_SUFFIX))
+}
+
+/// Every file under `dir` (names relative to it) with its bytes, to show nothing changed.
+#[must_use]
+pub fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_owned()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).expect("a readable directory") {
+            let path = entry.expect("a directory entry").path();
+            let name = path.strip_prefix(dir).unwrap().display().to_string();
+            if path.is_dir() {
+                out.insert(format!("{name}/"), Vec::new());
+                stack.push(path);
+            } else {
+                out.insert(name, std::fs::read(&path).expect("a readable file"));
+            }
+        }
+    }
+    out
+}
