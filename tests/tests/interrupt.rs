@@ -57,10 +57,11 @@ fn interrupt(signal: &str, status: i32, args: &[&str], existing: &[&str]) -> Dur
     assert!(kill.success());
     // A hang guard, not a timing target: the full render would take hours.
     while child.try_wait().unwrap().is_none() {
-        assert!(
-            sent.elapsed() < Duration::from_secs(60),
-            "still running after {signal}"
-        );
+        if sent.elapsed() > Duration::from_secs(60) {
+            // Don't leave an hours-long render behind a failed test.
+            child.kill().unwrap();
+            panic!("still running 60 s after {signal}");
+        }
         sleep(Duration::from_millis(5));
     }
     let latency = sent.elapsed();
