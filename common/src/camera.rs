@@ -26,6 +26,7 @@ pub struct Camera {
 }
 
 impl Camera {
+    // ANCHOR: axis_aligned
     /// The book's fixed camera of chapters 3 to 9: at the origin, looking down −z at a 4 × 2
     /// rectangle one unit away.
     pub const AXIS_ALIGNED: Camera = Camera {
@@ -37,6 +38,7 @@ impl Camera {
         v: Vec3::new(0.0, 1.0, 0.0),
         lens_radius: 0.0,
     };
+    // ANCHOR_END: axis_aligned
 
     // ANCHOR: fov
     /// Chapter 10's first camera: at the origin looking down −z, with a vertical field of view of
@@ -95,6 +97,7 @@ impl Camera {
     }
     // ANCHOR_END: lens
 
+    // ANCHOR: get_ray
     /// The pinhole ray through the image point (s, t), both in [0, 1] from the lower-left corner.
     ///
     /// The direction is left unnormalised, as the book leaves it; any lens is ignored.
@@ -106,6 +109,7 @@ impl Camera {
             self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin,
         )
     }
+    // ANCHOR_END: get_ray
 
     // ANCHOR: get_ray_lens
     /// The ray through (s, t) from a random point of the lens: points on the plane of focus stay

@@ -3,6 +3,7 @@
 use crate::ray::Ray;
 use crate::vec3::{Point3, Vec3};
 
+// ANCHOR: hit_record
 /// Where and how a ray met a surface.
 ///
 /// `M` is what the surface is made of; the scenes before chapter 8 have no materials and use `()`.
@@ -17,7 +18,9 @@ pub struct HitRecord<'a, M = ()> {
     /// The material of the surface hit.
     pub material: &'a M,
 }
+// ANCHOR_END: hit_record
 
+// ANCHOR: hittable
 /// Anything a ray can hit.
 pub trait Hittable {
     /// The material its hit records refer to.
@@ -26,6 +29,7 @@ pub trait Hittable {
     /// The nearest hit with `t_min < t < t_max`, if any.
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, Self::Material>>;
 }
+// ANCHOR_END: hittable
 
 /// A scene as a plain list: every ray is tested against every object, and the nearest hit wins.
 #[derive(Clone, Debug, Default)]
@@ -57,6 +61,7 @@ impl<H> FromIterator<H> for HittableList<H> {
     }
 }
 
+// ANCHOR: list_hit
 impl<H: Hittable> Hittable for HittableList<H> {
     type Material = H::Material;
 
@@ -73,6 +78,7 @@ impl<H: Hittable> Hittable for HittableList<H> {
         closest
     }
 }
+// ANCHOR_END: list_hit
 
 impl<H: Hittable + ?Sized> Hittable for Box<H> {
     type Material = H::Material;

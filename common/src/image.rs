@@ -25,6 +25,7 @@ impl Gamma {
     }
 }
 
+// ANCHOR: to_byte
 /// The book's quantisation, `int(255.99 · c)`, for a channel already gamma-encoded.
 ///
 /// Values outside [0, 1] (and NaN) are clamped first so a stray sample cannot wrap around.
@@ -34,6 +35,7 @@ pub fn to_byte(c: f64) -> u8 {
     let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
     (255.99 * c) as u8
 }
+// ANCHOR_END: to_byte
 
 /// A width × height grid of linear colours, stored top row first (the order files are written in).
 #[derive(Clone, Debug, PartialEq)]
@@ -118,6 +120,7 @@ impl Image {
             .collect()
     }
 
+    // ANCHOR: write_ppm
     /// Writes the book's plain-text P3 file: a header, then one `r g b` line per pixel.
     pub fn write_ppm<W: Write>(&self, out: W, gamma: Gamma) -> io::Result<()> {
         let mut out = io::BufWriter::new(out);
@@ -127,6 +130,7 @@ impl Image {
         }
         out.flush()
     }
+    // ANCHOR_END: write_ppm
 
     /// Writes a PNG of 8-bit channels after `gamma`.
     pub fn write_png<W: Write>(&self, out: W, gamma: Gamma) -> io::Result<()> {

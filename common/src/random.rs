@@ -20,6 +20,7 @@ pub const fn splitmix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+// ANCHOR: pixel_rng
 /// The generator for one pixel, a pure function of the image's seed and the pixel's index.
 #[must_use]
 pub fn pixel_rng(seed: u64, pixel: u64) -> PixelRng {
@@ -27,13 +28,16 @@ pub fn pixel_rng(seed: u64, pixel: u64) -> PixelRng {
     let lo = splitmix64(hi ^ pixel.rotate_left(32));
     PixelRng::new((u128::from(hi) << 64) | u128::from(lo))
 }
+// ANCHOR_END: pixel_rng
 
+// ANCHOR: uniform
 /// A uniform number in [0, 1): the book's `drand48()`, from the top 53 bits of one draw.
 #[inline]
 pub fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     // 53 bits fill an f64 mantissa exactly, so every value is equally likely and 1 never occurs.
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
+// ANCHOR_END: uniform
 
 /// A uniform point inside the unit ball, by rejection from the cube [-1, 1)³ as the book does.
 pub fn random_in_unit_sphere<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {

@@ -2,6 +2,7 @@
 
 use crate::vec3::{Point3, Vec3};
 
+// ANCHOR: ray
 /// The ray `p(t) = origin + t·direction`; the direction need not be unit length.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
@@ -10,6 +11,7 @@ pub struct Ray {
     /// Which way it goes, and how far per unit of `t`.
     pub direction: Vec3,
 }
+// ANCHOR_END: ray
 
 impl Ray {
     /// A ray from its origin and direction.

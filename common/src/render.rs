@@ -175,6 +175,7 @@ where
     }
 }
 
+// ANCHOR: render_row
 /// Renders row `j` (counted from the bottom) into `out`; returns (rays, non-finite samples).
 fn render_row<F>(settings: &RenderSettings, j: usize, out: &mut [Color], sample: &F) -> (u64, u64)
 where
@@ -214,6 +215,7 @@ where
     }
     (rays, non_finite)
 }
+// ANCHOR_END: render_row
 
 fn progress_bar(settings: &RenderSettings) -> ProgressBar {
     if !settings.report || !std::io::stderr().is_terminal() {

@@ -37,6 +37,7 @@ impl<M> Sphere<M> {
         }
     }
 
+    // ANCHOR: roots
     /// The two ray parameters where the ray crosses the sphere, nearest first, if it does.
     ///
     /// Solved in the forms that keep their precision: the discriminant from the distance of the
@@ -63,8 +64,10 @@ impl<M> Sphere<M> {
         };
         Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
     }
+    // ANCHOR_END: roots
 }
 
+// ANCHOR: sphere_hit
 impl<M> Hittable for Sphere<M> {
     type Material = M;
 
@@ -81,6 +84,7 @@ impl<M> Hittable for Sphere<M> {
         })
     }
 }
+// ANCHOR_END: sphere_hit
 
 #[cfg(test)]
 mod tests {

@@ -2,6 +2,7 @@
 
 use std::ops::{Add, AddAssign, Div, DivAssign, Index, Mul, MulAssign, Neg, Sub, SubAssign};
 
+// ANCHOR: vec3
 /// A vector of three `f64`s, taken by value everywhere.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Vec3 {
@@ -17,6 +18,7 @@ pub struct Vec3 {
 pub type Point3 = Vec3;
 /// A linear RGB colour: a `Vec3` whose components are red, green and blue.
 pub type Color = Vec3;
+// ANCHOR_END: vec3
 
 impl Vec3 {
     /// The zero vector.
@@ -38,12 +40,14 @@ impl Vec3 {
         Vec3::new(v, v, v)
     }
 
+    // ANCHOR: dot
     /// The dot product.
     #[inline]
     #[must_use]
     pub fn dot(self, other: Vec3) -> f64 {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
+    // ANCHOR_END: dot
 
     /// The cross product (right-handed).
     #[inline]
@@ -70,6 +74,7 @@ impl Vec3 {
         self.length_squared().sqrt()
     }
 
+    // ANCHOR: normalize
     /// The unit vector in the same direction (the book's `unit_vector`).
     ///
     /// The zero vector has no direction: the result is then NaN in every component; use
@@ -79,6 +84,7 @@ impl Vec3 {
     pub fn normalize(self) -> Vec3 {
         self / self.length()
     }
+    // ANCHOR_END: normalize
 
     /// The unit vector in the same direction, or `None` if the length is zero or not finite.
     #[inline]
@@ -110,6 +116,7 @@ impl Vec3 {
     }
 }
 
+// ANCHOR: add
 impl Add for Vec3 {
     type Output = Vec3;
     #[inline]
@@ -117,6 +124,7 @@ impl Add for Vec3 {
         Vec3::new(self.x + o.x, self.y + o.y, self.z + o.z)
     }
 }
+// ANCHOR_END: add
 
 impl Sub for Vec3 {
     type Output = Vec3;

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates every picture in book/src/images/ by running, from the top of the checkout, exactly
+# the commands the pages print under their pictures ("Rendered by `cargo run ...`").
+# tests/tests/book.rs re-renders each picture at the same settings and compares the pixels.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+commands=$(grep -h '^Rendered by `cargo run --release -p ' book/src/*.md |
+  sed -e 's/^Rendered by `//' -e 's/`.*$//')
+if [ -z "$commands" ]; then
+  echo "no 'Rendered by' commands found in book/src/*.md" >&2
+  exit 1
+fi
+
+while read -r -a words; do
+  # Run only what the pages promise: a chapter's release binary writing into book/src/images/.
+  if [ "${words[*]:0:4}" != "cargo run --release -p" ] || [[ "${words[-1]}" != book/src/images/*.png ]]; then
+    echo "refusing to run: ${words[*]}" >&2
+    exit 1
+  fi
+  echo "+ ${words[*]}" >&2
+  "${words[@]}"
+done <<<"$commands"
