@@ -12,6 +12,11 @@ if [ -z "$commands" ]; then
   exit 1
 fi
 
+# Build every chapter the pages name in one go (cargo builds them in parallel), then run each.
+packages=$(awk '{ print "-p", $5 }' <<<"$commands" | sort -u)
+# shellcheck disable=SC2086 # one word per flag and package name
+cargo build --release $packages
+
 while read -r -a words; do
   # Run only what the pages promise: a chapter's release binary writing into book/src/images/.
   if [ "${words[*]:0:4}" != "cargo run --release -p" ] || [[ "${words[-1]}" != book/src/images/*.png ]]; then

@@ -192,7 +192,8 @@ fn cited_tests(page: &str) -> Vec<(String, String)> {
         .filter_map(|span| {
             let (path, name) = span.split_once("::")?;
             let is_path = path.contains('/') && path.ends_with(".rs");
-            let is_name = !name.is_empty() && name.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_');
+            let is_name =
+                !name.is_empty() && name.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_');
             (is_path && is_name).then(|| (path.to_string(), name.to_string()))
         })
         .collect()
@@ -264,7 +265,8 @@ fn render_commands(page: &str) -> Result<Vec<RenderCommand>, String> {
         let mut flags = BTreeMap::new();
         while let Some(flag) = words.next() {
             let value = words.next().ok_or_else(|| format!("{flag} has no value"))?;
-            if !flag.starts_with('-') || flags.insert(flag.to_string(), value.to_string()).is_some() {
+            if !flag.starts_with('-') || flags.insert(flag.to_string(), value.to_string()).is_some()
+            {
                 return Err(format!("bad or repeated flag {flag}: {line}"));
             }
         }
@@ -283,9 +285,10 @@ fn render_commands(page: &str) -> Result<Vec<RenderCommand>, String> {
 
 impl RenderCommand {
     fn number(&self, flag: &str) -> Option<u64> {
-        self.flags
-            .get(flag)
-            .map(|v| v.parse().unwrap_or_else(|_| panic!("{flag} {v}: not a number")))
+        self.flags.get(flag).map(|v| {
+            v.parse()
+                .unwrap_or_else(|_| panic!("{flag} {v}: not a number"))
+        })
     }
 
     /// The settings the chapter's `main` derives from these flags: its own size unless
@@ -344,10 +347,14 @@ impl RenderCommand {
                 let s = self.settings(ch05_normals::SIZE, None);
                 linear(ch05_normals::render_normals(scene, &s))
             }
-            "ch06-antialiasing" => linear(ch06_antialiasing::render_antialiased(&self.settings(
-                ch06_antialiasing::SIZE,
-                Some(ch06_antialiasing::SAMPLES),
-            ))),
+            "ch06-antialiasing" => linear(ch06_antialiasing::render_antialiased(
+                &self.settings(ch06_antialiasing::SIZE, Some(ch06_antialiasing::SAMPLES)),
+            )),
+            "ch12-cover" => {
+                let s = self.settings(ch12_cover::SIZE, Some(ch12_cover::SAMPLES));
+                let world = ch12_cover::scene::world(ch12_cover::scene::Layout::Book);
+                (ch12_cover::render_cover(&world, &s), Gamma::Two)
+            }
             other => panic!("this test does not know how to render {other}: add it here"),
         }
     }
@@ -371,7 +378,11 @@ fn every_image_exists_is_shown_and_has_its_command() {
         }
         let commands = render_commands(&text).unwrap_or_else(|e| panic!("{page}: {e}"));
         for c in commands {
-            let name = c.output.strip_prefix("book/src/images/").unwrap().to_string();
+            let name = c
+                .output
+                .strip_prefix("book/src/images/")
+                .unwrap()
+                .to_string();
             assert!(
                 images.contains(&format!("images/{name}")),
                 "{page}: renders {name} but does not show it"
@@ -379,12 +390,18 @@ fn every_image_exists_is_shown_and_has_its_command() {
             assert!(commanded.insert(name.clone()), "{name} is rendered twice");
         }
     }
-    assert_eq!(shown, commanded, "every image shown needs its `Rendered by` line");
+    assert_eq!(
+        shown, commanded,
+        "every image shown needs its `Rendered by` line"
+    );
     let files: BTreeSet<String> = fs::read_dir(book_src().join("images"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(files, shown, "book/src/images/ holds exactly the images the pages show");
+    assert_eq!(
+        files, shown,
+        "book/src/images/ holds exactly the images the pages show"
+    );
     assert!(shown.len() >= 7);
 }
 
@@ -431,18 +448,21 @@ fn the_checks_reject_broken_input() {
     let good = "// ANCHOR: a\nlet x = 1;\n// ANCHOR_END: a\n";
     assert_eq!(anchors(good).unwrap().get("a"), Some(&1));
     for bad in [
-        "// ANCHOR: a\nlet x = 1;\n",                                   // never closed
-        "let x = 1;\n// ANCHOR_END: a\n",                               // closed, never opened
-        "// ANCHOR: a\n// ANCHOR_END: a\n",                             // empty
+        "// ANCHOR: a\nlet x = 1;\n",       // never closed
+        "let x = 1;\n// ANCHOR_END: a\n",   // closed, never opened
+        "// ANCHOR: a\n// ANCHOR_END: a\n", // empty
         "// ANCHOR: a\nx\n// ANCHOR_END: a\n// ANCHOR: a\ny\n// ANCHOR_END: a\n", // twice
-        "// ANCHOR: a b\nx\n// ANCHOR_END: a b\n",                      // bad name
-        "//ANCHOR: a\nx\n//ANCHOR_END: a\n",                            // malformed marker
+        "// ANCHOR: a b\nx\n// ANCHOR_END: a b\n", // bad name
+        "//ANCHOR: a\nx\n//ANCHOR_END: a\n", // malformed marker
     ] {
         assert!(anchors(bad).is_err(), "accepted: {bad:?}");
     }
 
     let page = "```rust\n{{#include ../../x.rs:a}}\n```\n\\{{#include shown.rs:b}}\n";
-    assert_eq!(includes(page).unwrap(), vec![("../../x.rs".into(), "a".into())]);
+    assert_eq!(
+        includes(page).unwrap(),
+        vec![("../../x.rs".into(), "a".into())]
+    );
     for bad in [
         "{{#include ../../x.rs}}",
         "{{#include ../../x.rs:10:20}}",
@@ -458,9 +478,13 @@ fn the_checks_reject_broken_input() {
     let shown = shown_images("![a](images/x.png)\n[link](y.md) ![b c](images/z.png)");
     assert_eq!(shown, ["images/x.png", "images/z.png"]);
 
-    let ok = "Rendered by `cargo run --release -p ch04-sphere -- --width 20 -o book/src/images/a.png`";
+    let ok =
+        "Rendered by `cargo run --release -p ch04-sphere -- --width 20 -o book/src/images/a.png`";
     let c = &render_commands(ok).unwrap()[0];
-    assert_eq!((c.package.as_str(), c.output.as_str()), ("ch04-sphere", "book/src/images/a.png"));
+    assert_eq!(
+        (c.package.as_str(), c.output.as_str()),
+        ("ch04-sphere", "book/src/images/a.png")
+    );
     assert_eq!(c.settings((200, 100), None), RenderSettings::new(20, 100));
     for bad in [
         "Rendered by `cargo run -p ch04-sphere -- -o book/src/images/a.png`",

@@ -10,7 +10,8 @@ const NY: u32 = 100;
 /// Whether the book's chapter 4 test says the camera ray through pixel corner (i, j) meets the
 /// sphere of radius 0.5 at `center`.
 fn chapter_4_hits(center: Point3, i: u32, j: u32) -> bool {
-    let ray = Camera::AXIS_ALIGNED.get_ray(f64::from(i) / f64::from(NX), f64::from(j) / f64::from(NY));
+    let ray =
+        Camera::AXIS_ALIGNED.get_ray(f64::from(i) / f64::from(NX), f64::from(j) / f64::from(NY));
     ch04_sphere::hit_sphere(center, 0.5, &ray)
 }
 
@@ -29,8 +30,16 @@ fn chapter_4_sees_a_sphere_behind_the_camera() {
             hits += u32::from(h);
         }
     }
-    // Not vacuous: the disc covers a good part of the image (about π·0.25²·(200/4)² pixels).
-    assert!(hits > 1500 && hits < 2500, "{hits} pixels hit");
+    // Not vacuous: the disc covers its silhouette. Seen from the eye at distance 1, a sphere of
+    // radius 0.5 spans radius 0.5/√0.75 on the image plane, 50 pixels per unit; the count may
+    // differ from the area by at most about the perimeter's pixels.
+    let radius = 50.0 * 0.5 / 0.75_f64.sqrt();
+    let area = std::f64::consts::PI * radius * radius;
+    let perimeter = 2.0 * std::f64::consts::PI * radius;
+    assert!(
+        (f64::from(hits) - area).abs() < perimeter,
+        "{hits} pixels hit, the silhouette covers {area:.0}"
+    );
     // Chapter 5's root finder reports that sphere behind the camera: a negative t.
     let centre_ray = Camera::AXIS_ALIGNED.get_ray(0.5, 0.5);
     let t = ch05_normals::hit_sphere(behind, 0.5, &centre_ray).expect("the line meets it");
@@ -47,7 +56,10 @@ fn a_tangent_test_of_ge_or_gt_changes_no_pixel_of_chapter_4() {
             let ray = Camera::AXIS_ALIGNED
                 .get_ray(f64::from(i) / f64::from(NX), f64::from(j) / f64::from(NY));
             let strict = ch04_sphere::hit_sphere(ahead(), 0.5, &ray);
-            assert_eq!(strict, ch05_normals::hit_sphere(ahead(), 0.5, &ray).is_some());
+            assert_eq!(
+                strict,
+                ch05_normals::hit_sphere(ahead(), 0.5, &ray).is_some()
+            );
             hits += u32::from(strict);
         }
     }
