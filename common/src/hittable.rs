@@ -3,6 +3,7 @@
 use crate::ray::Ray;
 use crate::vec3::{Point3, Vec3};
 
+// ANCHOR: hit_record
 /// Where and how a ray met a surface.
 ///
 /// `M` is what the surface is made of; the scenes before chapter 8 have no materials and use `()`.
@@ -17,7 +18,9 @@ pub struct HitRecord<'a, M = ()> {
     /// The material of the surface hit.
     pub material: &'a M,
 }
+// ANCHOR_END: hit_record
 
+// ANCHOR: hittable
 /// Anything a ray can hit.
 pub trait Hittable {
     /// The material its hit records refer to.
@@ -51,6 +54,7 @@ pub trait Hittable {
 pub fn max_abs(v: Vec3) -> f64 {
     v.x.abs().max(v.y.abs()).max(v.z.abs())
 }
+// ANCHOR_END: hittable
 
 /// A scene as a plain list: every ray is tested against every object, and the nearest hit wins.
 #[derive(Clone, Debug, Default)]
@@ -82,6 +86,7 @@ impl<H> FromIterator<H> for HittableList<H> {
     }
 }
 
+// ANCHOR: list_hit
 impl<H: Hittable> Hittable for HittableList<H> {
     type Material = H::Material;
 
@@ -115,6 +120,7 @@ impl<H: Hittable> Hittable for HittableList<H> {
         closest
     }
 }
+// ANCHOR_END: list_hit
 
 impl<H: Hittable + ?Sized> Hittable for Box<H> {
     type Material = H::Material;

@@ -37,6 +37,7 @@ impl<M> Sphere<M> {
         }
     }
 
+    // ANCHOR: roots
     /// The two ray parameters where the ray crosses the sphere, nearest first, if it does.
     ///
     /// Solved in the forms that keep their precision: the discriminant from the distance of the
@@ -63,6 +64,7 @@ impl<M> Sphere<M> {
         };
         Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
     }
+    // ANCHOR_END: roots
 
     /// The roots as the book computes them, kept to show where they fail: the discriminant
     /// b² − 4ac (which cancels catastrophically when the sphere is far or huge, misclassifying
@@ -83,6 +85,7 @@ impl<M> Sphere<M> {
     }
 }
 
+// ANCHOR: sphere_hit
 impl<M> Hittable for Sphere<M> {
     type Material = M;
 
@@ -113,6 +116,7 @@ impl<M> Hittable for Sphere<M> {
         Some((rec, 64.0 * f64::EPSILON * scale))
     }
 }
+// ANCHOR_END: sphere_hit
 
 #[cfg(test)]
 mod tests {
