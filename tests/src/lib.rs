@@ -129,7 +129,15 @@ pub fn binary(name: &str) -> std::path::PathBuf {
                 "-p",
                 "ch05-normals",
             ])
-            .args(["-p", "ch06-antialiasing", "--target-dir"])
+            .args([
+                "-p",
+                "ch06-antialiasing",
+                "-p",
+                "ch07-diffuse",
+                "-p",
+                "ch10-camera",
+            ])
+            .args(["-p", "ch12-cover", "--target-dir"])
             .arg(profile_dir.parent().unwrap())
             .output()
             .expect("running cargo build");

@@ -271,6 +271,28 @@ const CASES: &[Case] = &[
         true,
         &["'--samples'", "--help lists the flags"],
     ),
+    case(
+        "ch07-diffuse",
+        &["--diffuse", "cosine"],
+        true,
+        &[
+            "'--diffuse <DIFFUSE>'",
+            "'cosine'",
+            "allowed: in-ball, lambertian",
+        ],
+    ),
+    case(
+        "ch10-camera",
+        &["--scene", "wide"],
+        true,
+        &["'--scene <SCENE>'", "'wide'", "allowed: fov, look-at, zoom"],
+    ),
+    case(
+        "ch12-cover",
+        &["--scene-seed", "-1"],
+        true,
+        &["'--scene-seed <SEED>'", "'-1'", SEED],
+    ),
 ];
 
 /// Runs `bin` in `dir` and checks the mistake's promises; returns its error line.

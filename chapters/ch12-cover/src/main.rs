@@ -15,7 +15,7 @@ struct Args {
     #[command(flatten)]
     sampling: SamplingArgs,
     /// Lay the small spheres out from this seed instead of as the book's program does.
-    #[arg(long, value_name = "SEED", value_parser = cli::parse_seed)]
+    #[arg(long, value_name = "SEED", value_parser = cli::parse_seed, allow_negative_numbers = true)]
     scene_seed: Option<u64>,
 }
 
