@@ -1,7 +1,9 @@
 //! The shared library of *Ray Tracing in One Weekend*: each module is what one chapter establishes
 //! and later chapters use.
 
+pub mod aabb;
 pub mod background;
+pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;
@@ -16,6 +18,7 @@ pub mod sphere;
 pub mod trace;
 pub mod vec3;
 
+pub use bvh::Bvh;
 pub use camera::Camera;
 pub use hittable::{HitRecord, Hittable, HittableList};
 pub use image::Image;

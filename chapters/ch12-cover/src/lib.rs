@@ -3,10 +3,12 @@
 
 pub mod scene;
 
+use common::bvh::Bvh;
 use common::camera::Camera;
-use common::hittable::Hittable;
+use common::hittable::{Hittable, HittableList};
 use common::material::Material;
 use common::render::{RenderSettings, Rendered, render};
+use common::sphere::Sphere;
 use common::trace::{MAX_DEPTH, ray_color};
 use common::vec3::{Point3, Vec3};
 
@@ -35,6 +37,29 @@ pub fn camera(aspect: f64) -> Camera {
     )
 }
 // ANCHOR_END: camera
+
+/// How a ray finds the sphere it hits.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Accel {
+    /// The book's: test every sphere in turn.
+    List,
+    /// A bounding volume hierarchy (`common::bvh`): the same image, found sooner.
+    #[default]
+    Bvh,
+}
+
+/// Renders the spheres of `world` with `accel` through the cover's camera.
+#[must_use]
+pub fn render_with(
+    world: HittableList<Sphere<Material>>,
+    accel: Accel,
+    settings: &RenderSettings,
+) -> Rendered {
+    match accel {
+        Accel::List => render_cover(&world, settings),
+        Accel::Bvh => render_cover(&Bvh::from(world), settings),
+    }
+}
 
 /// Renders `world` through the cover's camera with the sampling in `settings`.
 #[must_use]

@@ -23,15 +23,22 @@ pub enum Layout {
 /// The cover's world for `layout`, with the book's grid.
 #[must_use]
 pub fn world(layout: Layout) -> HittableList<Sphere<Material>> {
+    world_on_grid(layout, BOOK_GRID)
+}
+
+/// The cover's world for `layout` with a `grid` × `grid` field of small spheres: the knob that
+/// measures how the cost grows with the sphere count.
+#[must_use]
+pub fn world_on_grid(layout: Layout, grid: i32) -> HittableList<Sphere<Material>> {
     match layout {
         Layout::Book => {
             let mut drand48 = Drand48::new();
-            random_scene(&mut || drand48.next_f64(), BOOK_GRID)
+            random_scene(&mut || drand48.next_f64(), grid)
         }
         Layout::Seeded(seed) => {
             // A stream apart from every pixel's: the layout seed does not touch the noise.
             let mut rng = pixel_rng(seed, u64::MAX);
-            random_scene(&mut || uniform(&mut rng), BOOK_GRID)
+            random_scene(&mut || uniform(&mut rng), grid)
         }
     }
 }
