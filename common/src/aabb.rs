@@ -14,13 +14,16 @@ pub struct Aabb {
     pub max: Point3,
 }
 
-/// A ray prepared for many box tests: its origin and the reciprocal of its direction.
+/// A ray prepared for many box tests: its origin and the reciprocal of its direction, as arrays
+/// so a loop over the axes indexes them without a match.
 #[derive(Clone, Copy, Debug)]
 pub struct RayInverse {
     /// The ray's origin.
-    pub origin: Point3,
+    pub origin: [f64; 3],
     /// 1 / direction, per component (±∞ where the direction is 0).
-    pub inv_direction: Vec3,
+    pub inv_direction: [f64; 3],
+    /// Whether each direction component is negative (then a box's max face is met first).
+    pub negative: [bool; 3],
 }
 
 impl RayInverse {
@@ -28,10 +31,13 @@ impl RayInverse {
     #[inline]
     #[must_use]
     pub fn new(ray: &Ray) -> RayInverse {
-        let d = ray.direction;
+        let (o, d) = (ray.origin, ray.direction);
+        let inv_direction = [1.0 / d.x, 1.0 / d.y, 1.0 / d.z];
         RayInverse {
-            origin: ray.origin,
-            inv_direction: Vec3::new(1.0 / d.x, 1.0 / d.y, 1.0 / d.z),
+            origin: [o.x, o.y, o.z],
+            inv_direction,
+            // 1/−0 is −∞: the sign of the reciprocal, not of the direction, orders the faces.
+            negative: inv_direction.map(|i| i < 0.0),
         }
     }
 }
@@ -78,6 +84,13 @@ impl Aabb {
         }
     }
 
+    /// The corner arrays by axis, for loops over x, y, z.
+    #[inline]
+    #[must_use]
+    pub fn corners(&self) -> ([f64; 3], [f64; 3]) {
+        (array(self.min), array(self.max))
+    }
+
     /// The centre of the box.
     #[inline]
     #[must_use]
@@ -98,27 +111,31 @@ impl Aabb {
     /// Where the ray enters the box within `(t_min, t_max)`, or `None` if it misses it there.
     ///
     /// The slab test. A zero direction component gives ±∞ bounds, or NaN when the origin lies
-    /// on a face's plane; `f64::max`/`min` ignore a NaN, so that bound then does not cull,
+    /// on a face's plane; a NaN bound is ignored, so that bound then does not cull,
     /// which errs on the side of testing the spheres inside.
     #[inline]
     #[must_use]
     pub fn entry(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> Option<f64> {
-        let (o, inv) = (ray.origin, ray.inv_direction);
+        let (lo, hi) = self.corners();
         let (mut t0, mut t1) = (t_min, t_max);
-        for (lo, hi, o, inv) in [
-            (self.min.x, self.max.x, o.x, inv.x),
-            (self.min.y, self.max.y, o.y, inv.y),
-            (self.min.z, self.max.z, o.z, inv.z),
-        ] {
-            let (a, b) = ((lo - o) * inv, (hi - o) * inv);
-            // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN and
-            // `max`/`min` below drop it instead of letting it pick the other bound.
-            let (near, far) = if inv >= 0.0 { (a, b) } else { (b, a) };
-            t0 = t0.max(near);
-            t1 = t1.min(far);
+        for axis in 0..3 {
+            let (o, inv) = (ray.origin[axis], ray.inv_direction[axis]);
+            let (a, b) = ((lo[axis] - o) * inv, (hi[axis] - o) * inv);
+            // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN; the
+            // comparisons below are false for NaN, so it is dropped, and they compile to one
+            // maxsd/minsd each (f64::max's NaN rules cost several instructions).
+            let (near, far) = if ray.negative[axis] { (b, a) } else { (a, b) };
+            t0 = if near > t0 { near } else { t0 };
+            t1 = if far < t1 { far } else { t1 };
         }
         (t0 <= t1).then_some(t0)
     }
+}
+
+/// A vector's components as an array.
+#[inline]
+fn array(v: Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
 }
 
 #[cfg(test)]

@@ -19,27 +19,62 @@ use crate::sphere::Sphere;
 
 /// The most spheres a leaf may hold.
 const MAX_LEAF: usize = 4;
-/// The cost of visiting a node, relative to testing one sphere.
+/// The cost of visiting a node (two box tests), relative to testing one sphere.
 const TRAVERSAL_COST: f64 = 1.0;
 /// Below this depth every node is a leaf, so the fixed traversal stack cannot overflow.
 const MAX_DEPTH: usize = 48;
 /// Room for the nodes a traversal defers: one per level.
 const STACK: usize = MAX_DEPTH + 2;
 
-/// One node: a leaf's range of spheres, or an inner node whose children follow it.
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    bounds: Aabb,
-    /// A leaf's first sphere; an inner node's second child (its first is the next node).
+/// A reference to a subtree: a leaf's range of spheres, or an inner node.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Child {
+    /// A leaf's first sphere, or an inner node's index.
     first: u32,
     /// How many spheres a leaf holds; 0 for an inner node.
     count: u32,
+}
+
+/// An inner node: the boxes of both children side by side, laid out by axis and then by child
+/// so one pass tests both (the compiler pairs the two lanes into SSE2 instructions).
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    min: [[f64; 2]; 3],
+    max: [[f64; 2]; 3],
+    children: [Child; 2],
+}
+
+impl Node {
+    /// Where the ray enters each child's box within `(t_min, t_max)`; a miss is +∞.
+    #[inline]
+    fn entries(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; 2] {
+        let mut t0 = [t_min; 2];
+        let mut t1 = [t_max; 2];
+        for axis in 0..3 {
+            let (o, inv) = (ray.origin[axis], ray.inv_direction[axis]);
+            // The near face first, by the direction's sign (see `Aabb::entry` for why NaN
+            // bounds are dropped by these comparisons).
+            let (lo, hi) = if ray.negative[axis] {
+                (&self.max[axis], &self.min[axis])
+            } else {
+                (&self.min[axis], &self.max[axis])
+            };
+            for k in 0..2 {
+                let (near, far) = ((lo[k] - o) * inv, (hi[k] - o) * inv);
+                t0[k] = if near > t0[k] { near } else { t0[k] };
+                t1[k] = if far < t1[k] { far } else { t1[k] };
+            }
+        }
+        [0, 1].map(|k| if t0[k] <= t1[k] { t0[k] } else { f64::INFINITY })
+    }
 }
 
 /// A bounding volume hierarchy over spheres made of `M`.
 #[derive(Clone, Debug)]
 pub struct Bvh<M> {
     nodes: Vec<Node>,
+    root: Child,
+    bounds: Aabb,
     /// The spheres in leaf order.
     spheres: Vec<Sphere<M>>,
     /// Each sphere's index in the list the hierarchy was built from: the tie-break.
@@ -67,10 +102,8 @@ impl<M> Bvh<M> {
                 bounds: Aabb::around(s),
             })
             .collect();
-        let mut nodes = Vec::with_capacity(2 * spheres.len());
-        if !items.is_empty() {
-            build(&mut items, 0, &mut nodes, 0);
-        }
+        let mut nodes = Vec::with_capacity(spheres.len());
+        let (root, bounds) = build(&mut items, 0, &mut nodes, 0);
         // Move the spheres into leaf order.
         let mut slots: Vec<Option<Sphere<M>>> = spheres.into_iter().map(Some).collect();
         let ordered = items
@@ -79,6 +112,8 @@ impl<M> Bvh<M> {
             .collect();
         Bvh {
             nodes,
+            root,
+            bounds,
             spheres: ordered,
             order: items.iter().map(|it| it.index).collect(),
         }
@@ -96,7 +131,7 @@ impl<M> Bvh<M> {
         self.spheres.is_empty()
     }
 
-    /// How many nodes, inner and leaf, the tree has.
+    /// How many inner nodes the tree has.
     #[must_use]
     pub fn node_count(&self) -> usize {
         self.nodes.len()
@@ -109,33 +144,52 @@ impl<M> From<HittableList<Sphere<M>>> for Bvh<M> {
     }
 }
 
-/// Builds the subtree over `items` (starting at list position `offset`) and returns its node.
-fn build(items: &mut [Item], offset: usize, nodes: &mut Vec<Node>, depth: usize) -> usize {
+/// Builds the subtree over `items` (starting at list position `offset`): its reference and box.
+fn build(items: &mut [Item], offset: usize, nodes: &mut Vec<Node>, depth: usize) -> (Child, Aabb) {
     let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
-    let here = nodes.len();
-    nodes.push(Node {
-        bounds,
-        first: offset as u32,
-        count: items.len() as u32,
-    });
     let n = items.len();
-    if n == 1 || depth >= MAX_DEPTH {
-        return here;
+    let leaf = Child {
+        first: offset as u32,
+        count: n as u32,
+    };
+    if n <= 1 || depth >= MAX_DEPTH {
+        return (leaf, bounds);
     }
     let Some((axis, split, cost)) = best_split(items, bounds.half_area()) else {
-        return here;
+        return (leaf, bounds);
     };
     // A leaf costs one sphere test per sphere; split only if that is dearer.
     if n <= MAX_LEAF && n as f64 <= cost {
-        return here;
+        return (leaf, bounds);
     }
     sort_along(items, axis);
+    let here = nodes.len();
+    nodes.push(Node {
+        min: [[0.0; 2]; 3],
+        max: [[0.0; 2]; 3],
+        children: [leaf; 2],
+    });
     let (left, right) = items.split_at_mut(split);
-    build(left, offset, nodes, depth + 1);
-    let second = build(right, offset + split, nodes, depth + 1);
-    nodes[here].first = second as u32;
-    nodes[here].count = 0;
-    here
+    let halves = [
+        build(left, offset, nodes, depth + 1),
+        build(right, offset + split, nodes, depth + 1),
+    ];
+    let node = &mut nodes[here];
+    for (k, (child, b)) in halves.into_iter().enumerate() {
+        node.children[k] = child;
+        let (lo, hi) = b.corners();
+        for axis in 0..3 {
+            node.min[axis][k] = lo[axis];
+            node.max[axis][k] = hi[axis];
+        }
+    }
+    (
+        Child {
+            first: here as u32,
+            count: 0,
+        },
+        bounds,
+    )
 }
 
 /// Sorts by centroid along `axis`, then by list position, so the build is deterministic.
@@ -147,7 +201,7 @@ fn sort_along(items: &mut [Item], axis: usize) {
 }
 
 /// The cheapest split by the surface area heuristic: (axis, how many go left, cost), with
-/// cost in units of one sphere test; `None` if no split separates anything.
+/// cost in units of one sphere test; `None` if there is nothing to split.
 fn best_split(items: &mut [Item], parent_area: f64) -> Option<(usize, usize, f64)> {
     let n = items.len();
     let mut best: Option<(usize, usize, f64)> = None;
@@ -186,20 +240,21 @@ impl<M> Hittable for Bvh<M> {
     type Material = M;
 
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
-        let root = self.nodes.first()?;
+        if self.spheres.is_empty() {
+            return None;
+        }
         let inv = RayInverse::new(ray);
+        self.bounds.entry(&inv, t_min, t_max)?;
         let mut closest = t_max;
         let mut best: Option<(u32, HitRecord<'_, M>)> = None;
         // A fixed array, not a Vec: no allocation per ray.
-        let mut stack = [(0u32, 0.0f64); STACK];
+        let mut stack = [(self.root, 0.0f64); STACK];
         let mut depth = 0;
-        let mut node = root.bounds.entry(&inv, t_min, closest).map(|_| 0usize);
-        while let Some(index) = node {
-            let n = &self.nodes[index];
-            node = None;
-            if n.count > 0 {
-                let (first, count) = (n.first as usize, n.count as usize);
-                for k in first..first + count {
+        let mut child = self.root;
+        loop {
+            if child.count > 0 {
+                let first = child.first as usize;
+                for k in first..first + child.count as usize {
                     // Also take a hit at exactly the best t, to apply the list's tie rule.
                     let Some(rec) = self.spheres[k].hit(ray, t_min, next_up(closest)) else {
                         continue;
@@ -215,33 +270,37 @@ impl<M> Hittable for Bvh<M> {
                     }
                 }
             } else {
-                let (a, b) = (index + 1, n.first as usize);
-                let ta = self.nodes[a].bounds.entry(&inv, t_min, closest);
-                let tb = self.nodes[b].bounds.entry(&inv, t_min, closest);
-                // Nearer child first: its hits shrink `closest` and cull the other.
-                let (near, far) = match (ta, tb) {
-                    (Some(ta), Some(tb)) if tb < ta => (Some(b), Some((a, ta))),
-                    (Some(_), Some(tb)) => (Some(a), Some((b, tb))),
-                    (Some(_), None) => (Some(a), None),
-                    (None, Some(_)) => (Some(b), None),
-                    (None, None) => (None, None),
+                let node = &self.nodes[child.first as usize];
+                let [ta, tb] = node.entries(&inv, t_min, closest);
+                let [a, b] = node.children;
+                // Nearer child first: its hits shrink `closest` and may cull the other.
+                let (near, t_near, far, t_far) = if tb < ta {
+                    (b, tb, a, ta)
+                } else {
+                    (a, ta, b, tb)
                 };
-                if let Some((far, t)) = far {
-                    stack[depth] = (far as u32, t);
-                    depth += 1;
+                if t_near < f64::INFINITY {
+                    if t_far < f64::INFINITY {
+                        stack[depth] = (far, t_far);
+                        depth += 1;
+                    }
+                    child = near;
+                    continue;
                 }
-                node = near;
             }
-            while node.is_none() && depth > 0 {
+            // Resume the nearest deferred subtree that can still hold a nearer hit.
+            loop {
+                if depth == 0 {
+                    return best.map(|(_, rec)| rec);
+                }
                 depth -= 1;
                 let (deferred, entry) = stack[depth];
-                // A deferred box that starts beyond the best hit found since cannot improve it.
                 if entry <= closest {
-                    node = Some(deferred as usize);
+                    child = deferred;
+                    break;
                 }
             }
         }
-        best.map(|(_, rec)| rec)
     }
 }
 
@@ -280,7 +339,7 @@ mod tests {
         let list: HittableList<_> = spheres.iter().copied().collect();
         let bvh = Bvh::new(spheres.clone());
         assert_eq!(bvh.len(), spheres.len());
-        assert!(bvh.node_count() > 2 * spheres.len() / MAX_LEAF);
+        assert!(bvh.node_count() >= spheres.len() / MAX_LEAF);
         let mut rng = pixel_rng(6, 1);
         let (mut hits, mut won_by_first) = (0, 0);
         for _ in 0..20_000 {
@@ -311,25 +370,15 @@ mod tests {
         // Built by hand so the later twin sits in the leaf visited first: a tie the build's
         // ordering would otherwise hide.
         let twin = |material| Sphere::with_material(Vec3::new(0.0, 0.0, -3.0), 1.0, material);
-        let bounds = Aabb::around(&twin(0));
+        let (lo, hi) = Aabb::around(&twin(0)).corners();
         let bvh = Bvh {
-            nodes: vec![
-                Node {
-                    bounds,
-                    first: 2,
-                    count: 0,
-                },
-                Node {
-                    bounds,
-                    first: 0,
-                    count: 1,
-                },
-                Node {
-                    bounds,
-                    first: 1,
-                    count: 1,
-                },
-            ],
+            nodes: vec![Node {
+                min: lo.map(|x| [x; 2]),
+                max: hi.map(|x| [x; 2]),
+                children: [Child { first: 0, count: 1 }, Child { first: 1, count: 1 }],
+            }],
+            root: Child { first: 0, count: 0 },
+            bounds: Aabb::around(&twin(0)),
             spheres: vec![twin(1), twin(0)],
             order: vec![1, 0],
         };

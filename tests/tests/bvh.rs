@@ -14,7 +14,9 @@ fn assert_same_image(layout: Layout, grid: i32, settings: &RenderSettings) {
     // Bit for bit in linear colour, which is stronger than equal bytes after gamma.
     let bits = |r: &common::render::Rendered| -> Vec<[u64; 3]> {
         let pixels = r.image.pixels().iter();
-        pixels.map(|c| [c.x.to_bits(), c.y.to_bits(), c.z.to_bits()]).collect()
+        pixels
+            .map(|c| [c.x.to_bits(), c.y.to_bits(), c.z.to_bits()])
+            .collect()
     };
     assert!(bits(&list) == bits(&bvh), "linear pixels differ");
     assert_eq!(list.stats.rays, bvh.stats.rays);
