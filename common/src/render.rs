@@ -21,6 +21,12 @@ pub enum Sampling {
         /// Samples per pixel.
         samples: u32,
     },
+    /// Beyond the book: `samples` samples, one uniformly random point in each cell of a
+    /// cols × rows grid over the pixel (cols · rows = samples, as square as divides evenly).
+    Stratified {
+        /// Samples per pixel.
+        samples: u32,
+    },
 }
 
 impl Sampling {
@@ -29,8 +35,19 @@ impl Sampling {
     pub fn samples(self) -> u32 {
         match self {
             Sampling::PixelCorner => 1,
-            Sampling::Jittered { samples } => samples,
+            Sampling::Jittered { samples } | Sampling::Stratified { samples } => samples,
         }
+    }
+
+    /// The stratified grid for `samples`: (cols, rows) with rows the largest divisor of
+    /// `samples` not above its square root, so every cell gets exactly one sample.
+    #[must_use]
+    pub fn strata(samples: u32) -> (u32, u32) {
+        let rows = (1..=samples.isqrt().max(1))
+            .rev()
+            .find(|r| samples % r == 0)
+            .unwrap_or(1);
+        (samples / rows.max(1), rows)
     }
 }
 
@@ -191,10 +208,15 @@ where
         };
         let mut sum = Color::ZERO;
         let mut finite = 0u32;
-        for _ in 0..settings.sampling.samples() {
+        let (cols, rows) = Sampling::strata(settings.sampling.samples());
+        for s in 0..settings.sampling.samples() {
             let (du, dv) = match settings.sampling {
                 Sampling::PixelCorner => (0.0, 0.0),
                 Sampling::Jittered { .. } => (uniform(&mut sampler.rng), uniform(&mut sampler.rng)),
+                Sampling::Stratified { .. } => (
+                    (f64::from(s % cols) + uniform(&mut sampler.rng)) / f64::from(cols),
+                    (f64::from(s / cols) + uniform(&mut sampler.rng)) / f64::from(rows),
+                ),
             };
             let c = sample((i as f64 + du) / nx, (j as f64 + dv) / ny, &mut sampler);
             // A NaN or infinity would poison the whole pixel: leave it out and count it.
@@ -279,6 +301,30 @@ mod tests {
                 assert!(c.y > f64::from(j) / 3.0 && c.y < f64::from(j + 1) / 3.0);
             }
         }
+    }
+
+    #[test]
+    fn stratified_samples_fill_every_cell_once() {
+        assert_eq!(Sampling::strata(16), (4, 4));
+        assert_eq!(Sampling::strata(8), (4, 2));
+        assert_eq!(Sampling::strata(7), (7, 1));
+        assert_eq!(Sampling::strata(1), (1, 1));
+        let settings = RenderSettings {
+            sampling: Sampling::Stratified { samples: 8 },
+            ..RenderSettings::new(1, 1)
+        };
+        let cells = std::sync::Mutex::new(Vec::new());
+        render(&settings, |u, v, _| {
+            cells
+                .lock()
+                .unwrap()
+                .push(((u * 4.0) as u32, (v * 2.0) as u32));
+            Color::ZERO
+        });
+        let mut cells = cells.into_inner().unwrap();
+        cells.sort_unstable();
+        let all: Vec<(u32, u32)> = (0..4).flat_map(|i| (0..2).map(move |j| (i, j))).collect();
+        assert_eq!(cells, all);
     }
 
     #[test]
