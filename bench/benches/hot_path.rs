@@ -1,0 +1,164 @@
+//! `cargo bench -p weekend-bench`: the sphere hit, BVH traversal, each material's scatter, the
+//! cover at a small size, and `dyn` against `enum` dispatch.
+
+use ch12_cover::scene::{Layout, world};
+use ch12_cover::{Accel, render_cover, render_with};
+use common::bvh::Bvh;
+use common::diffuse::Diffuse;
+use common::hittable::{HitRecord, Hittable};
+use common::material::{Material, Reflectance};
+use common::random::{PixelRng, pixel_rng, random_unit_vector, uniform};
+use common::ray::Ray;
+use common::render::RenderSettings;
+use common::sphere::Sphere;
+use common::vec3::{Color, Vec3};
+use divan::counter::ItemsCount;
+use divan::{Bencher, black_box};
+use weekend_bench::dispatch::{boxed_both, boxed_hittables, boxed_materials, render_cover_dyn};
+
+fn main() {
+    divan::main();
+}
+
+/// Rays per batch in the per-ray benchmarks.
+const RAYS: usize = 1024;
+
+/// Camera rays of the cover at 1200 × 800, drawn once.
+fn cover_rays() -> Vec<Ray> {
+    let camera = ch12_cover::camera(1.5);
+    let mut rng = pixel_rng(1, 2);
+    (0..RAYS)
+        .map(|_| camera.get_ray_through_lens(uniform(&mut rng), uniform(&mut rng), &mut rng))
+        .collect()
+}
+
+#[divan::bench]
+fn sphere_hit(bencher: Bencher) {
+    let sphere = Sphere::new(Vec3::new(0.0, 0.0, -1.0), 0.5);
+    let mut rng = pixel_rng(3, 4);
+    // Half hit, half miss: directions spread over a cone around the sphere.
+    let rays: Vec<Ray> = (0..RAYS)
+        .map(|_| {
+            Ray::new(
+                Vec3::ZERO,
+                Vec3::new(0.0, 0.0, -1.0) + 0.6 * random_unit_vector(&mut rng),
+            )
+        })
+        .collect();
+    bencher.counter(ItemsCount::new(RAYS)).bench_local(|| {
+        rays.iter()
+            .filter(|r| black_box(&sphere).hit(r, 0.001, f64::INFINITY).is_some())
+            .count()
+    });
+}
+
+#[divan::bench(args = ["list", "bvh"])]
+fn cover_camera_rays(bencher: Bencher, accel: &str) {
+    let list = world(Layout::Book);
+    let rays = cover_rays();
+    let count = |w: &dyn Fn(&Ray) -> bool| rays.iter().filter(|r| w(r)).count();
+    if accel == "bvh" {
+        let bvh = Bvh::from(list);
+        bencher
+            .counter(ItemsCount::new(RAYS))
+            .bench_local(|| count(&|r| black_box(&bvh).hit(r, 0.001, f64::INFINITY).is_some()));
+    } else {
+        bencher
+            .counter(ItemsCount::new(RAYS))
+            .bench_local(|| count(&|r| black_box(&list).hit(r, 0.001, f64::INFINITY).is_some()));
+    }
+}
+
+#[divan::bench]
+fn bvh_build_cover(bencher: Bencher) {
+    let list = world(Layout::Book);
+    bencher.bench_local(|| Bvh::new(black_box(list.objects.clone())));
+}
+
+fn materials() -> Vec<(&'static str, Material)> {
+    vec![
+        (
+            "lambertian_in_ball",
+            Material::lambertian(Color::splat(0.5)),
+        ),
+        (
+            "lambertian_exact",
+            Material::Lambertian {
+                albedo: Color::splat(0.5),
+                diffuse: Diffuse::Lambertian,
+            },
+        ),
+        ("metal_fuzz_0.3", Material::metal(Color::splat(0.8), 0.3)),
+        ("dielectric_schlick", Material::dielectric(1.5)),
+        (
+            "dielectric_exact_fresnel",
+            Material::Dielectric {
+                refractive_index: 1.5,
+                reflectance: Reflectance::Exact,
+            },
+        ),
+    ]
+}
+
+#[divan::bench(args = ["lambertian_in_ball", "lambertian_exact", "metal_fuzz_0.3", "dielectric_schlick", "dielectric_exact_fresnel"])]
+fn scatter(bencher: Bencher, name: &str) {
+    let material = materials().into_iter().find(|(n, _)| *n == name).unwrap().1;
+    let ray = Ray::new(Vec3::new(0.0, 0.3, 1.0), Vec3::new(0.1, -0.3, -1.0));
+    let rec = HitRecord {
+        t: 1.0,
+        p: Vec3::new(0.1, 0.0, 0.0),
+        normal: Vec3::new(0.0, 1.0, 0.0),
+        material: &material,
+    };
+    let mut rng: PixelRng = pixel_rng(5, 6);
+    bencher.bench_local(|| black_box(&material).scatter(black_box(&ray), &rec, &mut rng));
+}
+
+/// The cover at 60 × 40, 2 samples, one thread.
+fn small() -> RenderSettings {
+    RenderSettings::new(60, 40).jittered(2).seed(1).threads(1)
+}
+
+#[divan::bench(args = ["list", "bvh"], sample_count = 10)]
+fn cover_60x40_2spp(bencher: Bencher, accel: &str) {
+    let accel = if accel == "bvh" {
+        Accel::Bvh
+    } else {
+        Accel::List
+    };
+    let s = small();
+    bencher.bench_local(|| render_with(world(Layout::Book), accel, &s).stats.rays);
+}
+
+/// `dyn` against `enum`, on the book's list (485 hit calls per ray) and on the BVH.
+#[divan::bench(
+    args = ["enum_list", "dyn_hittable_list", "dyn_material_list", "dyn_both_list", "enum_bvh", "dyn_material_bvh"],
+    sample_count = 10
+)]
+fn dispatch_cover_60x40_2spp(bencher: Bencher, variant: &str) {
+    let list = world(Layout::Book);
+    let s = small();
+    match variant {
+        "enum_list" => bencher.bench_local(|| render_cover(&list, &s).stats.rays),
+        "dyn_hittable_list" => {
+            let w = boxed_hittables(&list);
+            bencher.bench_local(|| render_cover(&w, &s).stats.rays);
+        }
+        "dyn_material_list" => {
+            let w = boxed_materials(&list);
+            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+        }
+        "dyn_both_list" => {
+            let w = boxed_both(&list);
+            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+        }
+        "enum_bvh" => {
+            let w = Bvh::from(list.clone());
+            bencher.bench_local(|| render_cover(&w, &s).stats.rays);
+        }
+        _ => {
+            let w = Bvh::from(boxed_materials(&list));
+            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+        }
+    }
+}

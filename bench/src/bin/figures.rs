@@ -1,0 +1,77 @@
+//! `cargo run --release -p weekend-bench --bin figures`: the closing figures. The cover at the
+//! book's settings (wall and CPU time, rays, Mrays/s), the speed-up from 1 to 2 threads and the
+//! cost of ten times the spheres, each pair measured side by side, interleaved, three times.
+
+use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
+use ch12_cover::{Accel, SAMPLES, SIZE, render_with};
+use common::render::{RenderSettings, Rendered};
+use weekend_bench::measure::{cpu_seconds, machine};
+
+/// Renders and returns the result with the CPU seconds it took (all threads).
+fn timed(grid: i32, accel: Accel, settings: &RenderSettings) -> (Rendered, f64) {
+    let world = world_on_grid(Layout::Book, grid);
+    let before = cpu_seconds().unwrap_or(f64::NAN);
+    let r = render_with(world, accel, settings);
+    (r, cpu_seconds().unwrap_or(f64::NAN) - before)
+}
+
+fn main() {
+    println!("machine: {machine}", machine = machine());
+    let book = RenderSettings::new(SIZE.0, SIZE.1).jittered(SAMPLES);
+    println!(
+        "\ncover, book settings ({}x{}, {} spp, seed 0), BVH, all threads:",
+        SIZE.0, SIZE.1, SAMPLES
+    );
+    let mut walls = Vec::new();
+    for run in 1..=3 {
+        let (r, cpu) = timed(BOOK_GRID, Accel::Bvh, &book);
+        let wall = r.stats.elapsed.as_secs_f64();
+        walls.push(wall);
+        println!(
+            "  run {run}: {wall:.3} s wall, {cpu:.2} s CPU, {} rays, {:.2} Mrays/s (wall), {:.2} Mrays/CPU-s",
+            r.stats.rays,
+            r.stats.mrays_per_second(),
+            r.stats.rays as f64 / cpu / 1e6
+        );
+    }
+    walls.sort_by(f64::total_cmp);
+    println!("  fastest {:.3} s, median {:.3} s", walls[0], walls[1]);
+
+    let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
+        println!("\n{label}:");
+        let mut best = [f64::INFINITY; 2];
+        for run in 1..=3 {
+            for (k, (name, grid, s)) in [&a, &b].into_iter().enumerate() {
+                let (r, cpu) = timed(*grid, Accel::Bvh, s);
+                let wall = r.stats.elapsed.as_secs_f64();
+                best[k] = best[k].min(wall);
+                println!(
+                    "  run {run} {name:<22} {wall:.3} s wall, {cpu:.2} s CPU, {} rays",
+                    r.stats.rays
+                );
+            }
+        }
+        println!(
+            "  fastest: {:.3} s and {:.3} s, ratio {:.2}",
+            best[0],
+            best[1],
+            best[0] / best[1]
+        );
+    };
+    let mid = RenderSettings::new(600, 400).jittered(4);
+    pair(
+        "threads (cover 600x400, 4 spp, BVH)",
+        ("1 thread", BOOK_GRID, mid.clone().threads(1)),
+        ("2 threads", BOOK_GRID, mid.clone().threads(2)),
+    );
+    let spheres = |g| world_on_grid(Layout::Book, g).objects.len();
+    pair(
+        &format!(
+            "grid 22 ({} spheres) against grid 70 ({} spheres), cover 600x400, 4 spp, BVH, all threads",
+            spheres(22),
+            spheres(70)
+        ),
+        ("grid 70", 70, mid.clone()),
+        ("grid 22", BOOK_GRID, mid),
+    );
+}

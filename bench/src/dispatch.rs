@@ -1,0 +1,151 @@
+//! `dyn` against `enum`: the book's C++ design (an abstract material and an abstract hittable,
+//! called through pointers) rebuilt in Rust, to measure what the closed enum and the generic
+//! list save. Each `dyn` material builds the matching enum value locally and calls its
+//! `scatter`; the compiler folds that match away, so only the dispatch differs.
+
+use common::hittable::{HitRecord, Hittable, HittableList};
+use common::material::{Material, Scatter};
+use common::random::PixelRng;
+use common::ray::Ray;
+use common::render::{RenderSettings, Rendered, Sampler, render};
+use common::sphere::Sphere;
+use common::trace::{MAX_DEPTH, T_MIN};
+use common::vec3::Color;
+
+/// A material called through a vtable, as the book's `material*`.
+pub trait DynMaterial: Sync + Send {
+    /// The bounce of `ray` at the hit (`t`, `p`, `normal` of `rec`), as `Material::scatter`.
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, BoxedMaterial>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter>;
+}
+
+/// A boxed material: what a sphere holds in the `dyn` design.
+pub type BoxedMaterial = Box<dyn DynMaterial>;
+/// A boxed hittable with enum materials.
+pub type BoxedHittable = Box<dyn Hittable<Material = Material> + Sync + Send>;
+/// A boxed hittable with boxed materials: the book's design throughout.
+pub type BoxedBoth = Box<dyn Hittable<Material = BoxedMaterial> + Sync + Send>;
+
+/// One of the book's materials behind a vtable.
+struct Wrapped(Material);
+
+impl DynMaterial for Wrapped {
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, BoxedMaterial>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        let enum_rec = HitRecord {
+            t: rec.t,
+            p: rec.p,
+            normal: rec.normal,
+            material: &self.0,
+        };
+        self.0.scatter(ray, &enum_rec, rng)
+    }
+}
+
+/// The same spheres with their materials boxed.
+#[must_use]
+pub fn boxed_materials(
+    list: &HittableList<Sphere<Material>>,
+) -> HittableList<Sphere<BoxedMaterial>> {
+    list.objects
+        .iter()
+        .map(|s| {
+            Sphere::with_material(
+                s.center,
+                s.radius,
+                Box::new(Wrapped(s.material)) as BoxedMaterial,
+            )
+        })
+        .collect()
+}
+
+/// The same spheres, each boxed as a `dyn Hittable`.
+#[must_use]
+pub fn boxed_hittables(list: &HittableList<Sphere<Material>>) -> HittableList<BoxedHittable> {
+    list.objects
+        .iter()
+        .map(|s| Box::new(*s) as BoxedHittable)
+        .collect()
+}
+
+/// The same spheres, each boxed, with boxed materials.
+#[must_use]
+pub fn boxed_both(list: &HittableList<Sphere<Material>>) -> HittableList<BoxedBoth> {
+    boxed_materials(list)
+        .objects
+        .into_iter()
+        .map(|s| Box::new(s) as BoxedBoth)
+        .collect()
+}
+
+/// `common::trace::ray_color` for boxed materials: the same loop, a virtual call per bounce.
+pub fn ray_color_dyn<H>(ray: &Ray, world: &H, max_depth: u32, sampler: &mut Sampler) -> Color
+where
+    H: Hittable<Material = BoxedMaterial> + ?Sized,
+{
+    let mut ray = *ray;
+    let mut throughput = Color::ONE;
+    for depth in 0..=max_depth {
+        sampler.count_ray();
+        let Some(rec) = world.hit(&ray, T_MIN, f64::INFINITY) else {
+            return throughput.mul_elem(common::background::background(&ray));
+        };
+        if depth == max_depth {
+            break;
+        }
+        match rec.material.scatter(&ray, &rec, &mut sampler.rng) {
+            Some(scatter) => {
+                throughput = throughput.mul_elem(scatter.attenuation);
+                ray = scatter.ray;
+            }
+            None => return Color::ZERO,
+        }
+    }
+    Color::ZERO
+}
+
+/// Renders the cover's view of `world`, whose materials are boxed.
+#[must_use]
+pub fn render_cover_dyn<H>(world: &H, settings: &RenderSettings) -> Rendered
+where
+    H: Hittable<Material = BoxedMaterial> + Sync,
+{
+    let camera = ch12_cover::camera(f64::from(settings.width) / f64::from(settings.height));
+    render(settings, |u, v, sampler| {
+        let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
+        ray_color_dyn(&ray, world, MAX_DEPTH, sampler)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ch12_cover::render_cover;
+    use ch12_cover::scene::{Layout, world};
+
+    /// The variants must render the same image, or the benchmark compares different work.
+    #[test]
+    fn every_dispatch_renders_the_same_cover() {
+        let list = world(Layout::Book);
+        let s = RenderSettings::new(24, 16).jittered(2).seed(4);
+        let reference = render_cover(&list, &s).image;
+        assert_eq!(render_cover(&boxed_hittables(&list), &s).image, reference);
+        assert_eq!(
+            render_cover_dyn(&boxed_materials(&list), &s).image,
+            reference
+        );
+        assert_eq!(render_cover_dyn(&boxed_both(&list), &s).image, reference);
+        assert_eq!(
+            render_cover_dyn(&common::bvh::Bvh::from(boxed_materials(&list)), &s).image,
+            reference
+        );
+    }
+}
