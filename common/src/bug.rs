@@ -52,6 +52,17 @@ impl Bug {
         Bug::DefocusFromCentre,
     ];
 
+    /// The chapter that teaches it, whose program shows it with `--bug`.
+    #[must_use]
+    pub const fn chapter(self) -> u32 {
+        match self {
+            Bug::Acne | Bug::NoGamma | Bug::Cos3Diffuse => 7,
+            Bug::FuzzAbsorbed => 8,
+            Bug::GlassAttenuation | Bug::NeverReflects | Bug::LeavingSchlick => 9,
+            Bug::DefocusFromCentre => 11,
+        }
+    }
+
     /// The mistake itself.
     #[must_use]
     pub const fn shown(self) -> Exhibit {
@@ -108,6 +119,24 @@ impl Exhibit {
         }
     }
 
+    /// The diffuse direction: the exhibit's for the cos³ mistake, else `otherwise`.
+    #[must_use]
+    pub fn diffuse(self, otherwise: Diffuse) -> Diffuse {
+        match self {
+            Exhibit {
+                bug: Bug::Cos3Diffuse,
+                fixed,
+            } => {
+                if fixed {
+                    Diffuse::Lambertian
+                } else {
+                    Diffuse::InBall
+                }
+            }
+            _ => otherwise,
+        }
+    }
+
     /// The camera ray through (s, t) from a random point of the lens.
     pub fn camera_ray<R: Rng + ?Sized>(self, camera: &Camera, s: f64, t: f64, rng: &mut R) -> Ray {
         if self.bug != Bug::DefocusFromCentre || self.fixed {
@@ -129,12 +158,8 @@ impl Exhibit {
     ) -> Option<Scatter> {
         let Exhibit { bug, fixed } = self;
         match (bug, *material) {
-            (Bug::Cos3Diffuse, Material::Lambertian { albedo, .. }) => {
-                let diffuse = if fixed {
-                    Diffuse::Lambertian
-                } else {
-                    Diffuse::InBall
-                };
+            (Bug::Cos3Diffuse, Material::Lambertian { albedo, diffuse }) => {
+                let diffuse = self.diffuse(diffuse);
                 Material::Lambertian { albedo, diffuse }.scatter(ray, rec, rng)
             }
             (

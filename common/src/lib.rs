@@ -3,6 +3,7 @@
 
 pub mod background;
 pub mod bug;
+pub mod bug_flag;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;

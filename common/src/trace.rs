@@ -103,6 +103,20 @@ impl Tracer {
         exhibit: None,
     };
 
+    /// The book's tracer showing one side of a bug-museum exhibit (its acne guard and its
+    /// bounces), or [`Tracer::BOOK`] itself for `None`.
+    #[must_use]
+    pub fn showing(exhibit: Option<Exhibit>) -> Tracer {
+        match exhibit {
+            Some(e) => Tracer {
+                acne: e.acne_guard(),
+                exhibit: Some(e),
+                ..Tracer::BOOK
+            },
+            None => Tracer::BOOK,
+        }
+    }
+
     /// The colour seen along `ray` in `world` under this tracer's choices; with
     /// [`Tracer::BOOK`] it equals [`ray_color`] bit for bit.
     pub fn ray_color<H>(&self, ray: &Ray, world: &H, sampler: &mut Sampler) -> Color

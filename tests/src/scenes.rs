@@ -1,14 +1,13 @@
-//! The book's scenes of chapters 7 to 11, built from `book-scenes.md` for the accuracy tests and
-//! the bug museum (the chapter crates own their scenes; these copies let the tests measure
-//! mistakes before and independently of them), and the render used to compare two versions.
+//! The scenes of chapters 7 to 11, taken from the chapter crates themselves (their `world()` and
+//! camera) for the accuracy tests, the render used to compare two versions of one, and the
+//! measures of how far two images differ.
 
-use common::bug::Exhibit;
 use common::camera::Camera;
 use common::hittable::HittableList;
 use common::image::{Gamma, Image};
 use common::render::{RenderSettings, Rendered, render};
 use common::trace::Tracer;
-use common::{Color, Material, Sphere, Vec3};
+use common::{Color, Material, Sphere};
 
 /// A scene: its spheres and its camera.
 pub struct Scene {
@@ -18,127 +17,65 @@ pub struct Scene {
     pub camera: Camera,
 }
 
-fn ground(albedo: Color) -> Sphere<Material> {
-    Sphere::with_material(
-        Vec3::new(0.0, -100.5, -1.0),
-        100.0,
-        Material::lambertian(albedo),
-    )
-}
-
-/// Chapter 7: chapter 5's two spheres, both diffuse of albedo 0.5.
+/// Chapter 7: chapter 5's two spheres ([`ch05_normals::world`]), each given chapter 7's
+/// reflectance as a Lambertian albedo, so the material tracer can render them (the chapter's own
+/// loop has no materials and no bounce limit; the tracer stops at 50, which no path here nears).
 #[must_use]
 pub fn ch07() -> Scene {
-    let grey = Material::lambertian(Color::splat(0.5));
+    let grey = Material::lambertian(Color::splat(ch07_diffuse::REFLECTANCE));
     Scene {
-        world: [
-            Sphere::with_material(Vec3::new(0.0, 0.0, -1.0), 0.5, grey),
-            ground(Color::splat(0.5)),
-        ]
-        .into_iter()
-        .collect(),
+        world: ch05_normals::world()
+            .objects
+            .iter()
+            .map(|s| Sphere::with_material(s.center, s.radius, grey))
+            .collect(),
         camera: Camera::AXIS_ALIGNED,
     }
 }
 
-/// Chapter 8: a pink diffuse sphere between two metals on a yellow ground.
+/// Chapter 8's own scene through the book's fixed camera.
 #[must_use]
 pub fn ch08() -> Scene {
     Scene {
-        world: [
-            Sphere::with_material(
-                Vec3::new(0.0, 0.0, -1.0),
-                0.5,
-                Material::lambertian(Color::new(0.8, 0.3, 0.3)),
-            ),
-            ground(Color::new(0.8, 0.8, 0.0)),
-            Sphere::with_material(
-                Vec3::new(1.0, 0.0, -1.0),
-                0.5,
-                Material::metal(Color::new(0.8, 0.6, 0.2), 1.0),
-            ),
-            Sphere::with_material(
-                Vec3::new(-1.0, 0.0, -1.0),
-                0.5,
-                Material::metal(Color::new(0.8, 0.8, 0.8), 0.3),
-            ),
-        ]
-        .into_iter()
-        .collect(),
+        world: ch08_metal::world(),
         camera: Camera::AXIS_ALIGNED,
     }
 }
 
-/// Chapter 9's spheres: blue diffuse, fuzzed gold metal, and a hollow glass sphere.
-fn ch09_world() -> HittableList<Sphere<Material>> {
-    [
-        Sphere::with_material(
-            Vec3::new(0.0, 0.0, -1.0),
-            0.5,
-            Material::lambertian(Color::new(0.1, 0.2, 0.5)),
-        ),
-        ground(Color::new(0.8, 0.8, 0.0)),
-        Sphere::with_material(
-            Vec3::new(1.0, 0.0, -1.0),
-            0.5,
-            Material::metal(Color::new(0.8, 0.6, 0.2), 0.3),
-        ),
-        Sphere::with_material(Vec3::new(-1.0, 0.0, -1.0), 0.5, Material::dielectric(1.5)),
-        Sphere::with_material(Vec3::new(-1.0, 0.0, -1.0), -0.45, Material::dielectric(1.5)),
-    ]
-    .into_iter()
-    .collect()
-}
-
-/// Chapter 9: glass, seen by the fixed camera.
+/// Chapter 9's own scene through the book's fixed camera.
 #[must_use]
 pub fn ch09() -> Scene {
     Scene {
-        world: ch09_world(),
+        world: ch09_dielectric::world(),
         camera: Camera::AXIS_ALIGNED,
     }
 }
 
-/// Chapter 10's last image: chapter 9's spheres from (−2, 2, 1) at 20°.
+/// Chapter 10's last image, as the chapter builds it, for a 2:1 image.
 #[must_use]
 pub fn ch10() -> Scene {
-    let up = Vec3::new(0.0, 1.0, 0.0);
+    let zoom = ch10_camera::Scene::Zoom;
     Scene {
-        world: ch09_world(),
-        camera: Camera::look_at(
-            Vec3::new(-2.0, 2.0, 1.0),
-            Vec3::new(0.0, 0.0, -1.0),
-            up,
-            20.0,
-            2.0,
-        ),
+        world: ch10_camera::world(zoom),
+        camera: ch10_camera::camera(zoom, 2.0),
     }
 }
 
-/// Chapter 11: chapter 9's spheres through a lens of aperture 2 focused on the middle sphere.
+/// Chapter 11's scene and lens, as the chapter builds them, for a 2:1 image.
 #[must_use]
 pub fn ch11() -> Scene {
-    let (from, at) = (Vec3::new(3.0, 3.0, 2.0), Vec3::new(0.0, 0.0, -1.0));
-    let up = Vec3::new(0.0, 1.0, 0.0);
     Scene {
-        world: ch09_world(),
-        camera: Camera::with_lens(from, at, up, 20.0, 2.0, 2.0, (from - at).length()),
+        world: ch09_dielectric::world(),
+        camera: ch11_defocus::camera(2.0),
     }
 }
 
-/// Renders `scene` with `tracer`, the camera ray taken through `exhibit` when there is one.
+/// Renders `scene` with `tracer`, each camera ray through the lens (a pinhole camera's lens has
+/// radius 0, so its rays start at the centre; the draw is made all the same).
 #[must_use]
-pub fn render_scene(
-    scene: &Scene,
-    tracer: &Tracer,
-    exhibit: Option<Exhibit>,
-    settings: &RenderSettings,
-) -> Rendered {
+pub fn render_scene(scene: &Scene, tracer: &Tracer, settings: &RenderSettings) -> Rendered {
     render(settings, |u, v, sampler| {
-        let ray = match exhibit {
-            Some(e) => e.camera_ray(&scene.camera, u, v, &mut sampler.rng),
-            None => scene.camera.get_ray_through_lens(u, v, &mut sampler.rng),
-        };
+        let ray = scene.camera.get_ray_through_lens(u, v, &mut sampler.rng);
         tracer.ray_color(&ray, &scene.world, sampler)
     })
 }

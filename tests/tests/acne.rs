@@ -131,16 +131,11 @@ fn the_image_does_not_depend_on_the_scenes_scale_with_the_offset() {
         acne,
         ..Tracer::BOOK
     };
-    let reference = render_scene(
-        &scaled(1.0),
-        &tracer(AcneGuard::TMin(0.001)),
-        None,
-        &settings,
-    );
+    let reference = render_scene(&scaled(1.0), &tracer(AcneGuard::TMin(0.001)), &settings);
     let (mut offset_worst, mut book_worst): (f64, f64) = (0.0, 0.0);
     for k in [1e-3, 1.0, 1e3] {
-        let book = render_scene(&scaled(k), &tracer(AcneGuard::TMin(0.001)), None, &settings);
-        let fix = render_scene(&scaled(k), &tracer(AcneGuard::Offset), None, &settings);
+        let book = render_scene(&scaled(k), &tracer(AcneGuard::TMin(0.001)), &settings);
+        let fix = render_scene(&scaled(k), &tracer(AcneGuard::Offset), &settings);
         let (eb, ef) = (
             rmse(&book.image, Gamma::Two, &reference.image, Gamma::Two),
             rmse(&fix.image, Gamma::Two, &reference.image, Gamma::Two),
@@ -173,8 +168,8 @@ fn the_offset_renders_glass_as_the_book_does_at_the_books_scale() {
         acne,
         ..Tracer::BOOK
     };
-    let book = render_scene(&ch09(), &tracer(AcneGuard::TMin(0.001)), None, &settings);
-    let fix = render_scene(&ch09(), &tracer(AcneGuard::Offset), None, &settings);
+    let book = render_scene(&ch09(), &tracer(AcneGuard::TMin(0.001)), &settings);
+    let fix = render_scene(&ch09(), &tracer(AcneGuard::Offset), &settings);
     let e = rmse(&book.image, Gamma::Two, &fix.image, Gamma::Two);
     eprintln!("chapter 9 at the book's scale: RMSE offset vs t_min 0.001 {e:.2e}");
     assert!(e < 1e-9, "{e}");

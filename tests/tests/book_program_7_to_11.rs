@@ -189,21 +189,22 @@ fn our_scene(scene: &str, diffuse: Diffuse) -> Moments {
             let world = ch05_normals::world();
             let sample = |u, v, s: &mut Sampler| {
                 let ray = Camera::AXIS_ALIGNED.get_ray(u, v);
-                ch07_diffuse::trace_path(&ray, &world, diffuse, &mut s.rng).color
+                ch07_diffuse::trace_path(&ray, &world, diffuse, ch07_diffuse::T_MIN, &mut s.rng)
+                    .color
             };
-            let chapter = |s: &RenderSettings| ch07_diffuse::render_diffuse(diffuse, s).image;
+            let chapter = |s: &RenderSettings| ch07_diffuse::render_diffuse(diffuse, s, None).image;
             assert_is_the_chapter("ch07", chapter, sample);
             ours(&chapter(&s), sample)
         }
         "8" => {
             let world = ch08_metal::world();
-            let chapter = |s: &RenderSettings| ch08_metal::render_metal(s).image;
+            let chapter = |s: &RenderSettings| ch08_metal::render_metal(s, None).image;
             assert_is_the_chapter("ch08", chapter, pinhole(Camera::AXIS_ALIGNED, &world));
             ours(&chapter(&s), pinhole(Camera::AXIS_ALIGNED, &world))
         }
         "9" => {
             let world = ch09_dielectric::world();
-            let chapter = |s: &RenderSettings| ch09_dielectric::render_dielectric(s).image;
+            let chapter = |s: &RenderSettings| ch09_dielectric::render_dielectric(s, None).image;
             assert_is_the_chapter("ch09", chapter, pinhole(Camera::AXIS_ALIGNED, &world));
             ours(&chapter(&s), pinhole(Camera::AXIS_ALIGNED, &world))
         }
@@ -213,7 +214,7 @@ fn our_scene(scene: &str, diffuse: Diffuse) -> Moments {
         "11" => {
             let world = ch09_dielectric::world();
             let camera = ch11_defocus::camera(aspect);
-            let chapter = |s: &RenderSettings| ch11_defocus::render_defocus(s).image;
+            let chapter = |s: &RenderSettings| ch11_defocus::render_defocus(s, None).image;
             assert_is_the_chapter("ch11", chapter, through_lens(camera, &world));
             ours(&chapter(&s), through_lens(camera, &world))
         }
@@ -311,7 +312,7 @@ fn the_comparison_is_sensitive() {
     // Nor may chapter 9 with the listing's sharp gold sphere instead of the pictures' fuzz 0.3.
     let mut world = ch09_dielectric::world();
     world.objects[2].material = Material::metal(Color::new(0.8, 0.6, 0.2), 0.0);
-    let chapter = ch09_dielectric::render_world(&world, &settings()).image;
+    let chapter = ch09_dielectric::render_world(&world, &settings(), None).image;
     let (max, _) = agreement(&ours(&chapter, pinhole(Camera::AXIS_ALIGNED, &world)), "9");
     eprintln!("chapter 9 with a sharp gold sphere: largest |z| {max:.2}");
     assert!(

@@ -20,28 +20,28 @@ type World = HittableList<Sphere<Material>>;
 #[test]
 fn ch07_diffuse() {
     let s = reduced();
-    let r = ch07_diffuse::render_diffuse(Diffuse::InBall, &s);
+    let r = ch07_diffuse::render_diffuse(Diffuse::InBall, &s, None);
     assert_snapshot!(summary(&s, &r.image, Gamma::Two));
 }
 
 #[test]
 fn ch07_diffuse_lambertian() {
     let s = reduced();
-    let r = ch07_diffuse::render_diffuse(Diffuse::Lambertian, &s);
+    let r = ch07_diffuse::render_diffuse(Diffuse::Lambertian, &s, None);
     assert_snapshot!(summary(&s, &r.image, Gamma::Two));
 }
 
 #[test]
 fn ch08_metal() {
     let s = reduced();
-    let r = ch08_metal::render_metal(&s);
+    let r = ch08_metal::render_metal(&s, None);
     assert_snapshot!(summary(&s, &r.image, Gamma::Two));
 }
 
 #[test]
 fn ch09_dielectric() {
     let s = reduced();
-    let r = ch09_dielectric::render_dielectric(&s);
+    let r = ch09_dielectric::render_dielectric(&s, None);
     assert_snapshot!(summary(&s, &r.image, Gamma::Two));
 }
 
@@ -69,7 +69,7 @@ fn ch10_camera_zoom() {
 #[test]
 fn ch11_defocus() {
     let s = reduced();
-    let r = ch11_defocus::render_defocus(&s);
+    let r = ch11_defocus::render_defocus(&s, None);
     assert_snapshot!(summary(&s, &r.image, Gamma::Two));
 }
 
@@ -148,10 +148,10 @@ fn every_material_of_chapters_8_and_9_shows_in_the_snapshot() {
     let s = mutation_settings();
     let snap = |r: common::render::Rendered| summary(&s, &r.image, Gamma::Two);
     assert_every_material_shows("ch08", &ch08_metal::world(), |w| {
-        snap(ch08_metal::render_world(w, &s))
+        snap(ch08_metal::render_world(w, &s, None))
     });
     assert_every_material_shows("ch09", &ch09_dielectric::world(), |w| {
-        snap(ch09_dielectric::render_world(w, &s))
+        snap(ch09_dielectric::render_world(w, &s, None))
     });
 }
 
@@ -171,7 +171,7 @@ fn every_material_of_chapters_10_and_11_shows_in_the_snapshot() {
     }
     let camera = ch11_defocus::camera(aspect);
     assert_every_material_shows("ch11", &ch09_dielectric::world(), |w| {
-        snap(ch11_defocus::render_world(w, &camera, &s))
+        snap(ch11_defocus::render_world(w, &camera, &s, None))
     });
 }
 
@@ -179,8 +179,8 @@ fn every_material_of_chapters_10_and_11_shows_in_the_snapshot() {
 fn ch07_depends_on_the_diffuse_direction() {
     // Chapter 7 has no materials: its one choice is how a bounce picks its direction.
     let s = mutation_settings();
-    let book = ch07_diffuse::render_diffuse(Diffuse::InBall, &s).image;
-    let exact = ch07_diffuse::render_diffuse(Diffuse::Lambertian, &s).image;
+    let book = ch07_diffuse::render_diffuse(Diffuse::InBall, &s, None).image;
+    let exact = ch07_diffuse::render_diffuse(Diffuse::Lambertian, &s, None).image;
     assert_ne!(ppm_bytes(&book, Gamma::Two), ppm_bytes(&exact, Gamma::Two));
 }
 
@@ -197,7 +197,8 @@ fn ch07_paths_stay_far_from_the_bounce_cap() {
         // One ray through each point of a 500 × 400 grid over the whole image.
         let (u, v) = (f64::from(k % 500) / 500.0, f64::from(k / 500) / 400.0);
         let ray = camera.get_ray(u, v);
-        let path = ch07_diffuse::trace_path(&ray, &world, Diffuse::InBall, &mut rng);
+        let path =
+            ch07_diffuse::trace_path(&ray, &world, Diffuse::InBall, ch07_diffuse::T_MIN, &mut rng);
         longest = longest.max(path.bounces);
         total += u64::from(path.bounces);
     }
@@ -222,7 +223,7 @@ fn ch11_same_seed_gives_the_same_bytes_on_1_2_or_7_threads() {
             .jittered(9)
             .seed(seed)
             .threads(threads);
-        ppm_bytes(&ch11_defocus::render_defocus(&s).image, Gamma::Two)
+        ppm_bytes(&ch11_defocus::render_defocus(&s, None).image, Gamma::Two)
     };
     let one = bytes(1, 5);
     assert_eq!(one, bytes(2, 5));

@@ -1,41 +1,74 @@
-//! The bug museum: each classic mistake rendered beside its fix on the scene of the chapter that
-//! teaches it, both pinned by snapshots, with the error the mistake makes measured.
+//! The bug museum: each classic mistake rendered by the chapter that teaches it, exactly as its
+//! program does with `--bug NAME`, beside the same chapter with `--fix NAME`; both are pinned by
+//! snapshots and the error the mistake makes is measured.
 //!
 //! Figures are at 100 × 50 pixels and 32 samples per pixel, seed 1 for both sides; the noise
 //! floor is the RMSE between the fix at seeds 1 and 2 (what sampling noise alone gives). Each is
 //! also given on 10 × 10 block means (10 × 5 blocks), where noise falls about tenfold and a
 //! systematic shift stays: the subtle mistakes are below the noise per pixel but not there.
 
+use clap::ValueEnum;
+use clap::{Args, Command, FromArgMatches};
 use common::Color;
-use common::bug::{Bug, Exhibit};
-use common::render::{RenderSettings, Rendered};
-use common::trace::Tracer;
+use common::bug::Bug;
+use common::bug_flag::BugArgs;
+use common::diffuse::Diffuse;
+use common::image::{Gamma, Image};
+use common::render::RenderSettings;
 use insta::assert_snapshot;
-use weekend_tests::scenes::{
-    Scene, ch07, ch08, ch09, ch11, downsample, mean_color, render_scene, rmse,
-};
+use weekend_tests::scenes::{downsample, mean_color, rmse};
 use weekend_tests::summary;
-
-fn scene(bug: Bug) -> Scene {
-    match bug {
-        Bug::Acne | Bug::NoGamma | Bug::Cos3Diffuse => ch07(),
-        Bug::FuzzAbsorbed => ch08(),
-        Bug::GlassAttenuation | Bug::NeverReflects | Bug::LeavingSchlick => ch09(),
-        Bug::DefocusFromCentre => ch11(),
-    }
-}
 
 fn settings(seed: u64) -> RenderSettings {
     RenderSettings::new(100, 50).jittered(32).seed(seed)
 }
 
-fn show(scene: &Scene, exhibit: Exhibit, seed: u64) -> Rendered {
-    let tracer = Tracer {
-        acne: exhibit.acne_guard(),
-        exhibit: Some(exhibit),
-        ..Tracer::BOOK
-    };
-    render_scene(scene, &tracer, Some(exhibit), &settings(seed))
+/// The bug-museum flags as chapter `C`'s program parses them from `args`.
+fn flags<const C: u32>(args: &[String]) -> BugArgs<C> {
+    let cmd = BugArgs::<C>::augment_args(Command::new("chapter"));
+    let matches = cmd
+        .try_get_matches_from(std::iter::once("chapter".to_owned()).chain(args.iter().cloned()))
+        .unwrap_or_else(|e| panic!("chapter {C} refuses {args:?}: {e}"));
+    BugArgs::from_arg_matches(&matches).expect("flags")
+}
+
+/// What the program of the chapter that teaches `bug` renders with the flags `args` (none,
+/// `--bug NAME` or `--fix NAME`), and the gamma it writes the file with: the calls its `main`
+/// makes.
+fn chapter(bug: Bug, args: &[String], s: &RenderSettings) -> (Image, Gamma) {
+    match bug.chapter() {
+        7 => {
+            let f = flags::<7>(args);
+            let r = ch07_diffuse::render_diffuse(Diffuse::InBall, s, f.exhibit);
+            (r.image, f.gamma())
+        }
+        8 => {
+            let f = flags::<8>(args);
+            (ch08_metal::render_metal(s, f.exhibit).image, f.gamma())
+        }
+        9 => {
+            let f = flags::<9>(args);
+            (
+                ch09_dielectric::render_dielectric(s, f.exhibit).image,
+                f.gamma(),
+            )
+        }
+        11 => {
+            let f = flags::<11>(args);
+            (ch11_defocus::render_defocus(s, f.exhibit).image, f.gamma())
+        }
+        c => unreachable!("no exhibit in chapter {c}"),
+    }
+}
+
+/// The flag `--bug` or `--fix` naming `bug`, as typed on the command line.
+fn flag(which: &str, bug: Bug) -> Vec<String> {
+    let name = bug
+        .to_possible_value()
+        .expect("named")
+        .get_name()
+        .to_owned();
+    vec![format!("--{which}"), name]
 }
 
 /// What an exhibit measured.
@@ -52,33 +85,41 @@ struct Measured {
 }
 
 fn measure(bug: Bug) -> Measured {
-    let scene = scene(bug);
-    let (shown, fixed) = (bug.shown(), bug.fixed());
-    let b = show(&scene, shown, 1);
-    let f = show(&scene, fixed, 1);
-    let f2 = show(&scene, fixed, 2);
+    let (b, gb) = chapter(bug, &flag("bug", bug), &settings(1));
+    let (f, gf) = chapter(bug, &flag("fix", bug), &settings(1));
+    let (f2, _) = chapter(bug, &flag("fix", bug), &settings(2));
+    // One side of every exhibit is the chapter as the book has it, with no flag at all: the
+    // mistake where the book makes it, else the fix.
+    let (book, gbook) = chapter(bug, &[], &settings(1));
+    let book_side = match bug {
+        Bug::Cos3Diffuse | Bug::FuzzAbsorbed | Bug::LeavingSchlick => "bug",
+        _ => "fix",
+    };
+    let (same, other) = if book_side == "bug" {
+        (&b, &f)
+    } else {
+        (&f, &b)
+    };
+    assert!(
+        *same == book && gbook == Gamma::Two,
+        "{bug:?}: the {book_side} is not the book"
+    );
+    assert!(
+        *other != book || bug == Bug::NoGamma,
+        "{bug:?}: both sides are the book"
+    );
     let name = format!("{bug:?}");
-    assert_snapshot!(
-        format!("{name}_bug"),
-        summary(&settings(1), &b.image, shown.gamma())
-    );
-    assert_snapshot!(
-        format!("{name}_fix"),
-        summary(&settings(1), &f.image, fixed.gamma())
-    );
-    let error = rmse(&b.image, shown.gamma(), &f.image, fixed.gamma());
-    let floor = rmse(&f2.image, fixed.gamma(), &f.image, fixed.gamma());
-    let bias = mean_color(&b.image) - mean_color(&f.image);
-    let (bb, fb, f2b) = (
-        downsample(&b.image, 10),
-        downsample(&f.image, 10),
-        downsample(&f2.image, 10),
-    );
-    let block_error = rmse(&bb, shown.gamma(), &fb, fixed.gamma());
-    let block_floor = rmse(&f2b, fixed.gamma(), &fb, fixed.gamma());
+    assert_snapshot!(format!("{name}_bug"), summary(&settings(1), &b, gb));
+    assert_snapshot!(format!("{name}_fix"), summary(&settings(1), &f, gf));
+    let error = rmse(&b, gb, &f, gf);
+    let floor = rmse(&f2, gf, &f, gf);
+    let bias = mean_color(&b) - mean_color(&f);
+    let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
+    let block_error = rmse(&bb, gb, &fb, gf);
+    let block_floor = rmse(&f2b, gf, &fb, gf);
     eprintln!(
         "{name:>18}: RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise \
-         {block_floor:.4}); mean bug − fix ({:+.4}, {:+.4}, {:+.4})",
+         {block_floor:.4}); mean bug − fix ({:+.4}, {:+.4}, {:+.4}); the book is the {book_side}",
         bias.x, bias.y, bias.z
     );
     Measured {

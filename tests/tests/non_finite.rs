@@ -1,14 +1,13 @@
 //! Non-finite values: none in the float buffer of any chapter scene over 20 seeds, and each
 //! degenerate case a sampler can meet forced with a scripted generator.
 
+use ch10_camera::Scene;
 use common::diffuse::Diffuse;
 use common::image::{Gamma, to_byte};
 use common::material::{Reflectance, fresnel, refract, schlick};
 use common::random::random_unit_vector;
-use common::render::RenderSettings;
-use common::trace::Tracer;
+use common::render::{RenderSettings, Rendered};
 use common::{HitRecord, Material, Ray, Vec3};
-use weekend_tests::scenes::{ch07, ch08, ch09, ch10, ch11, render_scene};
 use weekend_tests::scripted::Scripted;
 
 const N: Vec3 = Vec3::new(0.0, 0.0, 1.0);
@@ -84,14 +83,30 @@ fn a_negative_value_before_the_gamma_square_root_is_black() {
 
 #[test]
 fn no_chapter_scene_makes_a_non_finite_sample_over_20_seeds() {
-    // Chapters 7 to 11 through the tests' copies of their scenes (the chapter crates are not
-    // on this branch yet), chapter 12 through its own crate.
+    // Chapters 7 to 11 through their own render functions, every image of each.
     let mut samples = 0u64;
-    for scene in [ch07(), ch08(), ch09(), ch10(), ch11()] {
+    type Render = fn(&RenderSettings) -> Rendered;
+    let chapters: [(&str, Render); 8] = [
+        ("ch07", |s| {
+            ch07_diffuse::render_diffuse(Diffuse::InBall, s, None)
+        }),
+        ("ch07 lambertian", |s| {
+            ch07_diffuse::render_diffuse(Diffuse::Lambertian, s, None)
+        }),
+        ("ch08", |s| ch08_metal::render_metal(s, None)),
+        ("ch09", |s| ch09_dielectric::render_dielectric(s, None)),
+        ("ch10 fov", |s| ch10_camera::render_camera(Scene::Fov, s)),
+        ("ch10 look-at", |s| {
+            ch10_camera::render_camera(Scene::LookAt, s)
+        }),
+        ("ch10 zoom", |s| ch10_camera::render_camera(Scene::Zoom, s)),
+        ("ch11", |s| ch11_defocus::render_defocus(s, None)),
+    ];
+    for (name, render) in chapters {
         for seed in 0..20 {
             let settings = RenderSettings::new(20, 10).jittered(4).seed(seed);
-            let r = render_scene(&scene, &Tracer::BOOK, None, &settings);
-            assert_eq!(r.stats.non_finite, 0, "seed {seed}");
+            let r = render(&settings);
+            assert_eq!(r.stats.non_finite, 0, "{name}, seed {seed}");
             assert!(r.image.pixels().iter().all(|c| c.is_finite()));
             samples += 20 * 10 * 4;
         }

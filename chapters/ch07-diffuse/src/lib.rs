@@ -4,12 +4,14 @@
 
 use ch05_normals::world;
 use common::background::background;
+use common::bug::Exhibit;
 use common::camera::Camera;
 use common::diffuse::Diffuse;
 use common::hittable::Hittable;
 use common::random::Rng;
 use common::ray::Ray;
 use common::render::{RenderSettings, Rendered, render};
+use common::trace::AcneGuard;
 use common::vec3::Color;
 
 /// The book's image size.
@@ -44,11 +46,12 @@ pub struct Path {
 
 // ANCHOR: color
 /// The colour seen along `ray`: sky where it escapes, otherwise [`REFLECTANCE`] times the colour
-/// of a ray bounced off the hit point in a `diffuse` direction.
+/// of a ray bounced off the hit point in a `diffuse` direction; hits nearer than `t_min` (the
+/// book's [`T_MIN`]) are ignored.
 ///
 /// The book writes this as a recursion, 0.5 · colour(bounced ray); a loop with a running factor
 /// computes the same product, and the factor is exact as it is a power of two.
-pub fn trace_path<H, R>(ray: &Ray, world: &H, diffuse: Diffuse, rng: &mut R) -> Path
+pub fn trace_path<H, R>(ray: &Ray, world: &H, diffuse: Diffuse, t_min: f64, rng: &mut R) -> Path
 where
     H: Hittable + ?Sized,
     R: Rng + ?Sized,
@@ -56,7 +59,7 @@ where
     let mut ray = *ray;
     let mut factor = 1.0;
     for bounces in 0..MAX_BOUNCES {
-        let Some(rec) = world.hit(&ray, T_MIN, f64::INFINITY) else {
+        let Some(rec) = world.hit(&ray, t_min, f64::INFINITY) else {
             return Path {
                 color: factor * background(&ray),
                 bounces,
@@ -73,13 +76,34 @@ where
 // ANCHOR_END: color
 
 /// Renders chapter 5's world with diffuse spheres and the sampling in `settings` (the book: 100
-/// jittered samples, the in-ball diffuse direction). Write the result with `Gamma::Two`.
+/// jittered samples, the in-ball diffuse direction). Write the result with `Gamma::Two`, or
+/// the exhibit's gamma.
+///
+/// An `exhibit` of the bug museum may choose the shadow-acne margin (`acne`) and the diffuse
+/// direction (`cos3-diffuse`, which overrides `diffuse`); later chapters' exhibits change
+/// nothing here.
 #[must_use]
-pub fn render_diffuse(diffuse: Diffuse, settings: &RenderSettings) -> Rendered {
+pub fn render_diffuse(
+    diffuse: Diffuse,
+    settings: &RenderSettings,
+    exhibit: Option<Exhibit>,
+) -> Rendered {
     let camera = Camera::AXIS_ALIGNED;
     let world = world();
+    let diffuse = exhibit.map_or(diffuse, |e| e.diffuse(diffuse));
+    let t_min = match exhibit.map(Exhibit::acne_guard) {
+        Some(AcneGuard::TMin(t)) => t,
+        // No exhibit re-projects hits; this chapter keeps the book's margin.
+        Some(AcneGuard::Offset) | None => T_MIN,
+    };
     render(settings, |u, v, sampler| {
-        let path = trace_path(&camera.get_ray(u, v), &world, diffuse, &mut sampler.rng);
+        let path = trace_path(
+            &camera.get_ray(u, v),
+            &world,
+            diffuse,
+            t_min,
+            &mut sampler.rng,
+        );
         // The camera ray and one more ray per bounce.
         for _ in 0..=path.bounces {
             sampler.count_ray();

@@ -1,9 +1,9 @@
 //! Chapter 7's program: `cargo run --release -p ch07-diffuse -- -o image.png`.
 
 use ch07_diffuse::{SAMPLES, SIZE, render_diffuse};
+use common::bug_flag::BugArgs;
 use common::cli::{self, ImageArgs, SamplingArgs};
 use common::diffuse::Diffuse;
-use common::image::Gamma;
 use std::process::ExitCode;
 
 /// Chapter 5's spheres as matte grey surfaces, lit by the sky.
@@ -17,6 +17,8 @@ struct Args {
     /// How a bounce picks its direction: the book's point in the unit ball, or exact Lambertian.
     #[arg(long, value_enum, default_value_t = Diffuse::InBall)]
     diffuse: Diffuse,
+    #[command(flatten)]
+    bug: BugArgs<7>,
 }
 
 // ANCHOR: main
@@ -30,7 +32,7 @@ fn run(args: &Args) -> Result<(), cli::Error> {
         .sampling
         .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
     let output = args.image.output()?;
-    let rendered = render_diffuse(args.diffuse, &settings);
-    output.write(&rendered.image, Gamma::Two)
+    let rendered = render_diffuse(args.diffuse, &settings, args.bug.exhibit);
+    output.write(&rendered.image, args.bug.gamma())
 }
 // ANCHOR_END: main

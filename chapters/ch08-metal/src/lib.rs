@@ -2,12 +2,13 @@
 //! one scatters it with its albedo, a metal mirrors it, blurred by its fuzz. Paths stop after 50
 //! bounces.
 
+use common::bug::Exhibit;
 use common::camera::Camera;
 use common::hittable::HittableList;
 use common::material::Material;
 use common::render::{RenderSettings, Rendered, render};
 use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
+use common::trace::Tracer;
 use common::vec3::{Color, Point3};
 
 /// The book's image size.
@@ -46,19 +47,27 @@ pub fn world() -> HittableList<Sphere<Material>> {
 }
 // ANCHOR_END: world
 
-/// Renders `world` through the book's fixed camera, each path at most [`MAX_DEPTH`] bounces.
+/// Renders `world` through the book's fixed camera, each path at most
+/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces, with the book's tracer or one side of a
+/// bug-museum `exhibit`.
 #[must_use]
-pub fn render_world(world: &HittableList<Sphere<Material>>, settings: &RenderSettings) -> Rendered {
+pub fn render_world(
+    world: &HittableList<Sphere<Material>>,
+    settings: &RenderSettings,
+    exhibit: Option<Exhibit>,
+) -> Rendered {
     let camera = Camera::AXIS_ALIGNED;
+    let tracer = Tracer::showing(exhibit);
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
-        ray_color(&camera.get_ray(u, v), world, MAX_DEPTH, sampler)
+        tracer.ray_color(&camera.get_ray(u, v), world, sampler)
     })
     // ANCHOR_END: sample
 }
 
-/// Renders the chapter's scene with the sampling in `settings`. Write it with `Gamma::Two`.
+/// Renders the chapter's scene with the sampling in `settings`, showing `exhibit` if there is
+/// one. Write it with `Gamma::Two` (or the exhibit's gamma).
 #[must_use]
-pub fn render_metal(settings: &RenderSettings) -> Rendered {
-    render_world(&world(), settings)
+pub fn render_metal(settings: &RenderSettings, exhibit: Option<Exhibit>) -> Rendered {
+    render_world(&world(), settings, exhibit)
 }

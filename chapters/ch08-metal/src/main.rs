@@ -1,8 +1,8 @@
 //! Chapter 8's program: `cargo run --release -p ch08-metal -- -o image.png`.
 
 use ch08_metal::{SAMPLES, SIZE, render_metal};
+use common::bug_flag::BugArgs;
 use common::cli::{self, ImageArgs, SamplingArgs};
-use common::image::Gamma;
 use std::process::ExitCode;
 
 /// A matte sphere between a fuzzy gold metal sphere and a sharper silver one.
@@ -13,6 +13,8 @@ struct Args {
     image: ImageArgs,
     #[command(flatten)]
     sampling: SamplingArgs,
+    #[command(flatten)]
+    bug: BugArgs<8>,
 }
 
 // ANCHOR: main
@@ -26,7 +28,7 @@ fn run(args: &Args) -> Result<(), cli::Error> {
         .sampling
         .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
     let output = args.image.output()?;
-    let rendered = render_metal(&settings);
-    output.write(&rendered.image, Gamma::Two)
+    let rendered = render_metal(&settings, args.bug.exhibit);
+    output.write(&rendered.image, args.bug.gamma())
 }
 // ANCHOR_END: main

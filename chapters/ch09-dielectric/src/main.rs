@@ -1,8 +1,8 @@
 //! Chapter 9's program: `cargo run --release -p ch09-dielectric -- -o image.png`.
 
 use ch09_dielectric::{SAMPLES, SIZE, render_dielectric};
+use common::bug_flag::BugArgs;
 use common::cli::{self, ImageArgs, SamplingArgs};
-use common::image::Gamma;
 use std::process::ExitCode;
 
 /// A matte sphere between a fuzzy gold one and a hollow glass one.
@@ -13,6 +13,8 @@ struct Args {
     image: ImageArgs,
     #[command(flatten)]
     sampling: SamplingArgs,
+    #[command(flatten)]
+    bug: BugArgs<9>,
 }
 
 // ANCHOR: main
@@ -26,7 +28,7 @@ fn run(args: &Args) -> Result<(), cli::Error> {
         .sampling
         .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
     let output = args.image.output()?;
-    let rendered = render_dielectric(&settings);
-    output.write(&rendered.image, Gamma::Two)
+    let rendered = render_dielectric(&settings, args.bug.exhibit);
+    output.write(&rendered.image, args.bug.gamma())
 }
 // ANCHOR_END: main

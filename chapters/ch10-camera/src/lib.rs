@@ -6,7 +6,7 @@ use common::hittable::HittableList;
 use common::material::Material;
 use common::render::{RenderSettings, Rendered, render};
 use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
+use common::trace::Tracer;
 use common::vec3::{Color, Point3, Vec3};
 
 /// The book's image size.
@@ -77,7 +77,8 @@ pub fn aspect(settings: &RenderSettings) -> f64 {
     f64::from(settings.width) / f64::from(settings.height)
 }
 
-/// Renders `world` through the pinhole `camera`, each path at most [`MAX_DEPTH`] bounces.
+/// Renders `world` through the pinhole `camera`, each path at most
+/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces: the book's tracer.
 #[must_use]
 pub fn render_world(
     world: &HittableList<Sphere<Material>>,
@@ -85,7 +86,7 @@ pub fn render_world(
     settings: &RenderSettings,
 ) -> Rendered {
     render(settings, |u, v, sampler| {
-        ray_color(&camera.get_ray(u, v), world, MAX_DEPTH, sampler)
+        Tracer::BOOK.ray_color(&camera.get_ray(u, v), world, sampler)
     })
 }
 

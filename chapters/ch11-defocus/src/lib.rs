@@ -1,12 +1,13 @@
 //! Chapter 11: defocus blur. Rays start from random points of a thin lens instead of a pinhole
 //! and meet again on the plane of focus: what lies there is sharp, the rest blurs.
 
+use common::bug::Exhibit;
 use common::camera::Camera;
 use common::hittable::HittableList;
 use common::material::Material;
 use common::render::{RenderSettings, Rendered, render};
 use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
+use common::trace::Tracer;
 use common::vec3::{Point3, Vec3};
 
 /// The book's image size.
@@ -28,25 +29,37 @@ pub fn camera(aspect: f64) -> Camera {
 }
 // ANCHOR_END: camera
 
-/// Renders `world` through the lens of `camera`, each path at most [`MAX_DEPTH`] bounces.
+/// Renders `world` through the lens of `camera`, each path at most
+/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces, with the book's tracer or one side of a
+/// bug-museum `exhibit` (which may also choose where the camera ray starts).
 #[must_use]
 pub fn render_world(
     world: &HittableList<Sphere<Material>>,
     camera: &Camera,
     settings: &RenderSettings,
+    exhibit: Option<Exhibit>,
 ) -> Rendered {
+    let tracer = Tracer::showing(exhibit);
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
-        let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
-        ray_color(&ray, world, MAX_DEPTH, sampler)
+        let ray = match exhibit {
+            Some(e) => e.camera_ray(camera, u, v, &mut sampler.rng),
+            None => camera.get_ray_through_lens(u, v, &mut sampler.rng),
+        };
+        tracer.ray_color(&ray, world, sampler)
     })
     // ANCHOR_END: sample
 }
 
-/// Renders chapter 9's spheres through the chapter's camera with the sampling in `settings`.
-/// Write it with `Gamma::Two`.
+/// Renders chapter 9's spheres through the chapter's camera with the sampling in `settings`,
+/// showing `exhibit` if there is one. Write it with `Gamma::Two` (or the exhibit's gamma).
 #[must_use]
-pub fn render_defocus(settings: &RenderSettings) -> Rendered {
+pub fn render_defocus(settings: &RenderSettings, exhibit: Option<Exhibit>) -> Rendered {
     let aspect = f64::from(settings.width) / f64::from(settings.height);
-    render_world(&ch09_dielectric::world(), &camera(aspect), settings)
+    render_world(
+        &ch09_dielectric::world(),
+        &camera(aspect),
+        settings,
+        exhibit,
+    )
 }

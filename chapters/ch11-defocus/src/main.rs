@@ -1,8 +1,8 @@
 //! Chapter 11's program: `cargo run --release -p ch11-defocus -- -o image.png`.
 
 use ch11_defocus::{SAMPLES, SIZE, render_defocus};
+use common::bug_flag::BugArgs;
 use common::cli::{self, ImageArgs, SamplingArgs};
-use common::image::Gamma;
 use std::process::ExitCode;
 
 /// Chapter 9's spheres through a wide lens focused on the centre one.
@@ -13,6 +13,8 @@ struct Args {
     image: ImageArgs,
     #[command(flatten)]
     sampling: SamplingArgs,
+    #[command(flatten)]
+    bug: BugArgs<11>,
 }
 
 // ANCHOR: main
@@ -26,7 +28,7 @@ fn run(args: &Args) -> Result<(), cli::Error> {
         .sampling
         .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
     let output = args.image.output()?;
-    let rendered = render_defocus(&settings);
-    output.write(&rendered.image, Gamma::Two)
+    let rendered = render_defocus(&settings, args.bug.exhibit);
+    output.write(&rendered.image, args.bug.gamma())
 }
 // ANCHOR_END: main
