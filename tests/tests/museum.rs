@@ -178,8 +178,8 @@ fn never_reflects() {
 #[test]
 fn leaving_schlick() {
     let m = measure(Bug::LeavingSchlick);
-    // Only rays leaving glass near its critical angle differ: a small change, measured here
-    // and asserted only to be a change.
+    // Only rays leaving glass near its critical angle differ: a small change, below the noise
+    // at this count (`leaving_schlick_at_more_samples` shows it above).
     assert!(m.error > 0.0);
 }
 
@@ -187,4 +187,22 @@ fn leaving_schlick() {
 fn defocus_from_centre() {
     let m = measure(Bug::DefocusFromCentre);
     assert!(m.error > m.floor && m.block_error > m.block_floor);
+}
+
+#[test]
+fn leaving_schlick_at_more_samples() {
+    // At 32 samples the change hides in the noise; at 512 (about 6 s on 2 cores) it stands out
+    // per pixel and on block means.
+    let bug = Bug::LeavingSchlick;
+    let s = |seed| RenderSettings::new(100, 50).jittered(512).seed(seed);
+    let (b, g) = chapter(bug, &flag("bug", bug), &s(1));
+    let (f, _) = chapter(bug, &flag("fix", bug), &s(1));
+    let (f2, _) = chapter(bug, &flag("fix", bug), &s(2));
+    let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
+    let (e, n) = (rmse(&bb, g, &fb, g), rmse(&f2b, g, &fb, g));
+    let (error, floor) = (rmse(&b, g, &f, g), rmse(&f2, g, &f, g));
+    eprintln!(
+        "LeavingSchlick at 512 spp: RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})"
+    );
+    assert!(error > floor && e > n);
 }

@@ -14,7 +14,8 @@ struct Args {
     image: ImageArgs,
     #[command(flatten)]
     sampling: SamplingArgs,
-    /// How a bounce picks its direction: the book's point in the unit ball, or exact Lambertian.
+    /// How a bounce picks its direction: the book's point in the unit ball, or exact Lambertian
+    /// (`--bug cos3-diffuse` and `--fix cos3-diffuse` choose it themselves).
     #[arg(long, value_enum, default_value_t = Diffuse::InBall)]
     diffuse: Diffuse,
     #[command(flatten)]
