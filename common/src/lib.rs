@@ -4,6 +4,7 @@
 pub mod aabb;
 pub mod background;
 pub mod bug;
+pub mod bug_flag;
 pub mod bvh;
 pub mod camera;
 pub mod cli;
