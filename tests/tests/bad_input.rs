@@ -293,6 +293,19 @@ const CASES: &[Case] = &[
         true,
         &["'--scene-seed <SEED>'", "'-1'", SEED],
     ),
+    // A mistake of another chapter's, and showing and fixing one at once.
+    case(
+        "ch07-diffuse",
+        &["--bug", "fuzz-absorbed"],
+        true,
+        &["'--bug <NAME>'", "'fuzz-absorbed'", "chapter 7 shows acne"],
+    ),
+    case(
+        "ch07-diffuse",
+        &["--bug", "acne", "--fix", "acne"],
+        true,
+        &["'--bug <NAME>'", "cannot be used with '--fix <NAME>'"],
+    ),
 ];
 
 /// Runs `bin` in `dir` and checks the mistake's promises; returns its error line.
