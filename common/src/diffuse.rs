@@ -3,6 +3,7 @@
 use crate::random::{Rng, random_in_unit_sphere, random_unit_vector};
 use crate::vec3::Vec3;
 
+// ANCHOR: diffuse
 /// How a diffuse bounce picks its direction about the unit normal N.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Diffuse {
@@ -14,7 +15,9 @@ pub enum Diffuse {
     /// Exact Lambertian: N plus a random point *on* the unit sphere, cosine-distributed.
     Lambertian,
 }
+// ANCHOR_END: diffuse
 
+// ANCHOR: direction
 impl Diffuse {
     /// A scattered direction (not normalised) about the unit `normal`.
     ///
@@ -33,3 +36,4 @@ impl Diffuse {
         }
     }
 }
+// ANCHOR_END: direction

@@ -13,6 +13,7 @@ pub enum Gamma {
     Two,
 }
 
+// ANCHOR: gamma
 impl Gamma {
     /// Applies the transfer function to one linear channel.
     #[inline]
@@ -25,6 +26,7 @@ impl Gamma {
         }
     }
 }
+// ANCHOR_END: gamma
 
 // ANCHOR: to_byte
 /// The book's quantisation, `int(255.99 · c)`, for a channel already gamma-encoded.

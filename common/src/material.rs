@@ -7,6 +7,7 @@ use crate::random::{Rng, random_in_unit_sphere, uniform};
 use crate::ray::Ray;
 use crate::vec3::{Color, Vec3};
 
+// ANCHOR: scatter_struct
 /// A bounce that was not absorbed: the ray that leaves, and the colour it is multiplied by.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scatter {
@@ -15,7 +16,9 @@ pub struct Scatter {
     /// The scattered ray, starting at the hit point.
     pub ray: Ray,
 }
+// ANCHOR_END: scatter_struct
 
+// ANCHOR: reflectance
 /// How glass splits light between reflection and refraction.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Reflectance {
@@ -29,7 +32,9 @@ pub enum Reflectance {
     /// The exact Fresnel equations for unpolarised light.
     Exact,
 }
+// ANCHOR_END: reflectance
 
+// ANCHOR: material
 /// What a surface is made of: the book's three materials, as one closed set.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Material {
@@ -55,6 +60,7 @@ pub enum Material {
         reflectance: Reflectance,
     },
 }
+// ANCHOR_END: material
 
 impl Material {
     /// The book's Lambertian: `albedo`, with its in-ball diffuse direction.
@@ -84,6 +90,7 @@ impl Material {
         }
     }
 
+    // ANCHOR: scatter
     /// The bounce of `ray` at `rec`, or `None` if the ray is absorbed.
     pub fn scatter<R: Rng + ?Sized>(
         &self,
@@ -117,6 +124,7 @@ impl Material {
             )),
         }
     }
+    // ANCHOR_END: scatter
 }
 
 // ANCHOR: reflect

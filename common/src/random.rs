@@ -48,6 +48,7 @@ pub fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
 }
 // ANCHOR_END: uniform
 
+// ANCHOR: in_unit_sphere
 /// A uniform point inside the unit ball, by rejection from the cube [-1, 1)³ as the book does.
 pub fn random_in_unit_sphere<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
     loop {
@@ -57,7 +58,9 @@ pub fn random_in_unit_sphere<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
         }
     }
 }
+// ANCHOR_END: in_unit_sphere
 
+// ANCHOR: in_unit_disk
 /// A uniform point inside the unit disk in the z = 0 plane, by rejection from the square.
 pub fn random_in_unit_disk<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
     loop {
@@ -67,7 +70,9 @@ pub fn random_in_unit_disk<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
         }
     }
 }
+// ANCHOR_END: in_unit_disk
 
+// ANCHOR: unit_vector
 /// A uniform direction on the unit sphere: a point of the ball pushed out to its surface.
 ///
 /// Points too near the centre to normalise reliably are rejected and drawn again.
@@ -82,6 +87,7 @@ pub fn random_unit_vector<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
         }
     }
 }
+// ANCHOR_END: unit_vector
 
 #[cfg(test)]
 mod tests {

@@ -320,11 +320,12 @@ impl RenderCommand {
     fn render(&self) -> (Rendered, Gamma) {
         let scene = self.flags.get("--scene").map(String::as_str);
         assert!(
-            scene.is_none() || self.package == "ch05-normals",
+            scene.is_none() || ["ch05-normals", "ch10-camera"].contains(&self.package.as_str()),
             "{}: --scene",
             self.package
         );
         let linear = |r| (r, Gamma::Linear);
+        let two = |r| (r, Gamma::Two);
         match self.package.as_str() {
             "ch01-output-image" => linear(ch01_output_image::render_gradient(
                 &self.settings(ch01_output_image::SIZE, None),
@@ -349,6 +350,29 @@ impl RenderCommand {
             }
             "ch06-antialiasing" => linear(ch06_antialiasing::render_antialiased(
                 &self.settings(ch06_antialiasing::SIZE, Some(ch06_antialiasing::SAMPLES)),
+            )),
+            "ch07-diffuse" => two(ch07_diffuse::render_diffuse(
+                common::diffuse::Diffuse::InBall,
+                &self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES)),
+            )),
+            "ch08-metal" => two(ch08_metal::render_metal(
+                &self.settings(ch08_metal::SIZE, Some(ch08_metal::SAMPLES)),
+            )),
+            "ch09-dielectric" => two(ch09_dielectric::render_dielectric(
+                &self.settings(ch09_dielectric::SIZE, Some(ch09_dielectric::SAMPLES)),
+            )),
+            "ch10-camera" => {
+                let scene = match scene {
+                    Some("fov") => ch10_camera::Scene::Fov,
+                    Some("look-at") => ch10_camera::Scene::LookAt,
+                    None | Some("zoom") => ch10_camera::Scene::Zoom,
+                    Some(other) => panic!("ch10-camera: unknown --scene {other}"),
+                };
+                let s = self.settings(ch10_camera::SIZE, Some(ch10_camera::SAMPLES));
+                two(ch10_camera::render_camera(scene, &s))
+            }
+            "ch11-defocus" => two(ch11_defocus::render_defocus(
+                &self.settings(ch11_defocus::SIZE, Some(ch11_defocus::SAMPLES)),
             )),
             "ch12-cover" => {
                 let s = self.settings(ch12_cover::SIZE, Some(ch12_cover::SAMPLES));

@@ -17,13 +17,17 @@ pub const SIZE: (u32, u32) = (200, 100);
 /// The book's samples per pixel.
 pub const SAMPLES: u32 = 100;
 
+// ANCHOR: reflectance
 /// The fraction of light every bounce keeps: the spheres are a 50% grey.
 pub const REFLECTANCE: f64 = 0.5;
+// ANCHOR_END: reflectance
 
+// ANCHOR: t_min
 /// The nearest hit must be farther than this: a bounced ray starts on the surface, and without
 /// the margin rounding lets it hit that same surface again at t ≈ 0, darkening it in speckles
 /// (shadow acne).
 pub const T_MIN: f64 = 0.001;
+// ANCHOR_END: t_min
 
 /// A safety cap on bounces that the book's unlimited recursion cannot tell apart from no cap.
 ///
