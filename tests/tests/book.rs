@@ -4,6 +4,7 @@
 //! test a page cites exists. mdBook itself only logs a missing include, and says nothing about a
 //! stale picture.
 
+use common::diffuse::Diffuse;
 use common::image::Gamma;
 use common::render::{RenderSettings, Rendered};
 use std::collections::{BTreeMap, BTreeSet};
@@ -295,7 +296,14 @@ impl RenderCommand {
     /// `--width`/`--height` say otherwise, and for chapters that sample, `samples` jittered
     /// samples and seed 0 unless `--samples`/`--seed` say otherwise.
     fn settings(&self, size: (u32, u32), samples: Option<u32>) -> RenderSettings {
-        let known = ["--width", "--height", "--samples", "--seed", "--scene"];
+        let known = [
+            "--width",
+            "--height",
+            "--samples",
+            "--seed",
+            "--scene",
+            "--diffuse",
+        ];
         if let Some(flag) = self.flags.keys().find(|f| !known.contains(&f.as_str())) {
             panic!("{}: this test does not know the flag {flag}", self.package);
         }
@@ -319,6 +327,11 @@ impl RenderCommand {
     /// What the chapter renders for this command, and the gamma its `main` writes it with.
     fn render(&self) -> (Rendered, Gamma) {
         let scene = self.flags.get("--scene").map(String::as_str);
+        assert!(
+            !self.flags.contains_key("--diffuse") || self.package == "ch07-diffuse",
+            "{}: --diffuse",
+            self.package
+        );
         assert!(
             scene.is_none() || ["ch05-normals", "ch10-camera"].contains(&self.package.as_str()),
             "{}: --scene",
@@ -351,10 +364,15 @@ impl RenderCommand {
             "ch06-antialiasing" => linear(ch06_antialiasing::render_antialiased(
                 &self.settings(ch06_antialiasing::SIZE, Some(ch06_antialiasing::SAMPLES)),
             )),
-            "ch07-diffuse" => two(ch07_diffuse::render_diffuse(
-                common::diffuse::Diffuse::InBall,
-                &self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES)),
-            )),
+            "ch07-diffuse" => {
+                let diffuse = match self.flags.get("--diffuse").map(String::as_str) {
+                    None | Some("in-ball") => Diffuse::InBall,
+                    Some("lambertian") => Diffuse::Lambertian,
+                    Some(other) => panic!("ch07-diffuse: unknown --diffuse {other}"),
+                };
+                let s = self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES));
+                two(ch07_diffuse::render_diffuse(diffuse, &s))
+            }
             "ch08-metal" => two(ch08_metal::render_metal(
                 &self.settings(ch08_metal::SIZE, Some(ch08_metal::SAMPLES)),
             )),
