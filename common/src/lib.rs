@@ -1,8 +1,11 @@
 //! The shared library of *Ray Tracing in One Weekend*: each module is what one chapter establishes
 //! and later chapters use.
 
+pub mod aabb;
 pub mod background;
 pub mod bug;
+pub mod bug_flag;
+pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod diffuse;
@@ -21,6 +24,7 @@ pub mod sphere;
 pub mod trace;
 pub mod vec3;
 
+pub use bvh::Bvh;
 pub use camera::Camera;
 pub use hittable::{HitRecord, Hittable, HittableList};
 pub use image::Image;
