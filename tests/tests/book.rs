@@ -371,13 +371,15 @@ impl RenderCommand {
                     Some(other) => panic!("ch07-diffuse: unknown --diffuse {other}"),
                 };
                 let s = self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES));
-                two(ch07_diffuse::render_diffuse(diffuse, &s))
+                two(ch07_diffuse::render_diffuse(diffuse, &s, None))
             }
             "ch08-metal" => two(ch08_metal::render_metal(
                 &self.settings(ch08_metal::SIZE, Some(ch08_metal::SAMPLES)),
+                None,
             )),
             "ch09-dielectric" => two(ch09_dielectric::render_dielectric(
                 &self.settings(ch09_dielectric::SIZE, Some(ch09_dielectric::SAMPLES)),
+                None,
             )),
             "ch10-camera" => {
                 let scene = match scene {
@@ -391,6 +393,7 @@ impl RenderCommand {
             }
             "ch11-defocus" => two(ch11_defocus::render_defocus(
                 &self.settings(ch11_defocus::SIZE, Some(ch11_defocus::SAMPLES)),
+                None,
             )),
             "ch12-cover" => {
                 let s = self.settings(ch12_cover::SIZE, Some(ch12_cover::SAMPLES));
