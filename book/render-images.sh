@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every picture in book/src/images/ by running, from the top of the checkout, exactly
-# the commands the pages print under their pictures ("Rendered by `cargo run ...`").
+# the commands the pages print under their pictures ("Rendered by `cargo run ...`"), then copies
+# the benchmark charts the speed page shows into book/src/charts/.
 # tests/tests/book.rs re-renders each picture at the same settings and compares the pixels.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,3 +27,9 @@ while read -r -a words; do
   echo "+ ${words[*]}" >&2
   "${words[@]}"
 done <<<"$commands"
+
+# The speed page shows the benchmark charts, copied from where `weekend-bench`'s `chart` writes
+# them (`cargo run --release -p weekend-bench --bin chart`, about 3 minutes).
+for chart in book/src/charts/*.png; do
+  cp "bench/charts/$(basename "$chart")" "$chart"
+done

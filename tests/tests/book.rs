@@ -408,10 +408,24 @@ impl RenderCommand {
 #[test]
 fn every_image_exists_is_shown_and_has_its_command() {
     let mut shown = BTreeSet::new();
+    let mut charts = BTreeSet::new();
     let mut commanded = BTreeSet::new();
     for (page, text) in pages() {
         let images: BTreeSet<String> = shown_images(&text).into_iter().collect();
         for image in &images {
+            if let Some(chart) = image.strip_prefix("charts/") {
+                // A chart is a copy of what `weekend-bench`'s `chart` binary wrote.
+                let copy = fs::read(book_src().join(image))
+                    .unwrap_or_else(|e| panic!("{page}: shows {image}: {e}"));
+                let made = fs::read(root().join("bench/charts").join(chart))
+                    .unwrap_or_else(|e| panic!("{page}: {image} is not in bench/charts: {e}"));
+                assert!(
+                    copy == made,
+                    "{page}: {image} differs from bench/charts/{chart} (run book/render-images.sh)"
+                );
+                assert!(charts.insert(chart.to_string()), "{image} is shown twice");
+                continue;
+            }
             let name = image
                 .strip_prefix("images/")
                 .unwrap_or_else(|| panic!("{page}: {image} is not in images/"));
@@ -448,6 +462,16 @@ fn every_image_exists_is_shown_and_has_its_command() {
         "book/src/images/ holds exactly the images the pages show"
     );
     assert!(shown.len() >= 7);
+    let chart_files: BTreeSet<String> = fs::read_dir(book_src().join("charts"))
+        .map(|dir| {
+            dir.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    assert_eq!(
+        chart_files, charts,
+        "book/src/charts/ holds exactly the charts the pages show"
+    );
 }
 
 #[test]
