@@ -4,6 +4,7 @@
 //! test a page cites exists. mdBook itself only logs a missing include, and says nothing about a
 //! stale picture.
 
+use common::diffuse::Diffuse;
 use common::image::Gamma;
 use common::render::{RenderSettings, Rendered};
 use std::collections::{BTreeMap, BTreeSet};
@@ -295,7 +296,14 @@ impl RenderCommand {
     /// `--width`/`--height` say otherwise, and for chapters that sample, `samples` jittered
     /// samples and seed 0 unless `--samples`/`--seed` say otherwise.
     fn settings(&self, size: (u32, u32), samples: Option<u32>) -> RenderSettings {
-        let known = ["--width", "--height", "--samples", "--seed", "--scene"];
+        let known = [
+            "--width",
+            "--height",
+            "--samples",
+            "--seed",
+            "--scene",
+            "--diffuse",
+        ];
         if let Some(flag) = self.flags.keys().find(|f| !known.contains(&f.as_str())) {
             panic!("{}: this test does not know the flag {flag}", self.package);
         }
@@ -320,11 +328,17 @@ impl RenderCommand {
     fn render(&self) -> (Rendered, Gamma) {
         let scene = self.flags.get("--scene").map(String::as_str);
         assert!(
-            scene.is_none() || self.package == "ch05-normals",
+            !self.flags.contains_key("--diffuse") || self.package == "ch07-diffuse",
+            "{}: --diffuse",
+            self.package
+        );
+        assert!(
+            scene.is_none() || ["ch05-normals", "ch10-camera"].contains(&self.package.as_str()),
             "{}: --scene",
             self.package
         );
         let linear = |r| (r, Gamma::Linear);
+        let two = |r| (r, Gamma::Two);
         match self.package.as_str() {
             "ch01-output-image" => linear(ch01_output_image::render_gradient(
                 &self.settings(ch01_output_image::SIZE, None),
@@ -350,6 +364,37 @@ impl RenderCommand {
             "ch06-antialiasing" => linear(ch06_antialiasing::render_antialiased(
                 &self.settings(ch06_antialiasing::SIZE, Some(ch06_antialiasing::SAMPLES)),
             )),
+            "ch07-diffuse" => {
+                let diffuse = match self.flags.get("--diffuse").map(String::as_str) {
+                    None | Some("in-ball") => Diffuse::InBall,
+                    Some("lambertian") => Diffuse::Lambertian,
+                    Some(other) => panic!("ch07-diffuse: unknown --diffuse {other}"),
+                };
+                let s = self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES));
+                two(ch07_diffuse::render_diffuse(diffuse, &s, None))
+            }
+            "ch08-metal" => two(ch08_metal::render_metal(
+                &self.settings(ch08_metal::SIZE, Some(ch08_metal::SAMPLES)),
+                None,
+            )),
+            "ch09-dielectric" => two(ch09_dielectric::render_dielectric(
+                &self.settings(ch09_dielectric::SIZE, Some(ch09_dielectric::SAMPLES)),
+                None,
+            )),
+            "ch10-camera" => {
+                let scene = match scene {
+                    Some("fov") => ch10_camera::Scene::Fov,
+                    Some("look-at") => ch10_camera::Scene::LookAt,
+                    None | Some("zoom") => ch10_camera::Scene::Zoom,
+                    Some(other) => panic!("ch10-camera: unknown --scene {other}"),
+                };
+                let s = self.settings(ch10_camera::SIZE, Some(ch10_camera::SAMPLES));
+                two(ch10_camera::render_camera(scene, &s))
+            }
+            "ch11-defocus" => two(ch11_defocus::render_defocus(
+                &self.settings(ch11_defocus::SIZE, Some(ch11_defocus::SAMPLES)),
+                None,
+            )),
             "ch12-cover" => {
                 let s = self.settings(ch12_cover::SIZE, Some(ch12_cover::SAMPLES));
                 let world = ch12_cover::scene::world(ch12_cover::scene::Layout::Book);
@@ -363,10 +408,24 @@ impl RenderCommand {
 #[test]
 fn every_image_exists_is_shown_and_has_its_command() {
     let mut shown = BTreeSet::new();
+    let mut charts = BTreeSet::new();
     let mut commanded = BTreeSet::new();
     for (page, text) in pages() {
         let images: BTreeSet<String> = shown_images(&text).into_iter().collect();
         for image in &images {
+            if let Some(chart) = image.strip_prefix("charts/") {
+                // A chart is a copy of what `weekend-bench`'s `chart` binary wrote.
+                let copy = fs::read(book_src().join(image))
+                    .unwrap_or_else(|e| panic!("{page}: shows {image}: {e}"));
+                let made = fs::read(root().join("bench/charts").join(chart))
+                    .unwrap_or_else(|e| panic!("{page}: {image} is not in bench/charts: {e}"));
+                assert!(
+                    copy == made,
+                    "{page}: {image} differs from bench/charts/{chart} (run book/render-images.sh)"
+                );
+                assert!(charts.insert(chart.to_string()), "{image} is shown twice");
+                continue;
+            }
             let name = image
                 .strip_prefix("images/")
                 .unwrap_or_else(|| panic!("{page}: {image} is not in images/"));
@@ -403,6 +462,16 @@ fn every_image_exists_is_shown_and_has_its_command() {
         "book/src/images/ holds exactly the images the pages show"
     );
     assert!(shown.len() >= 7);
+    let chart_files: BTreeSet<String> = fs::read_dir(book_src().join("charts"))
+        .map(|dir| {
+            dir.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    assert_eq!(
+        chart_files, charts,
+        "book/src/charts/ holds exactly the charts the pages show"
+    );
 }
 
 #[test]
