@@ -170,3 +170,25 @@ pub fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8
     }
     out
 }
+
+/// Compiles the independent reference program `tests/reference/<stem>.cc` with the system's C++
+/// compiler (`$CXX`, else `c++`) into `out_dir`, and returns the executable's path.
+///
+/// Floating-point contraction is off so the program's float32 arithmetic is the book's, one
+/// rounding per operation.
+#[must_use]
+pub fn compile_reference(stem: &str, out_dir: &std::path::Path) -> std::path::PathBuf {
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("reference")
+        .join(format!("{stem}.cc"));
+    let exe = out_dir.join(stem);
+    let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
+    let status = std::process::Command::new(&cxx)
+        .args(["-O2", "-ffp-contract=off", "-o"])
+        .arg(&exe)
+        .arg(&src)
+        .status()
+        .unwrap_or_else(|e| panic!("this test needs a C++ compiler ({cxx}): {e}"));
+    assert!(status.success(), "compiling {}", src.display());
+    exe
+}

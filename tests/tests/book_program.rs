@@ -4,26 +4,14 @@
 
 use common::image::Gamma;
 use common::render::RenderSettings;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
-use weekend_tests::{ppm_bytes, ppm_difference};
+use weekend_tests::{compile_reference, ppm_bytes, ppm_difference};
 
 fn reference_program() -> &'static PathBuf {
     static EXE: OnceLock<PathBuf> = OnceLock::new();
-    EXE.get_or_init(|| {
-        let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reference/book_ch01_05.cc");
-        let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("book_ch01_05");
-        let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
-        let status = Command::new(&cxx)
-            .args(["-O2", "-ffp-contract=off", "-o"])
-            .arg(&exe)
-            .arg(&src)
-            .status()
-            .unwrap_or_else(|e| panic!("this test needs a C++ compiler ({cxx}): {e}"));
-        assert!(status.success(), "compiling {}", src.display());
-        exe
-    })
+    EXE.get_or_init(|| compile_reference("book_ch01_05", Path::new(env!("CARGO_TARGET_TMPDIR"))))
 }
 
 fn book_output(args: &[&str]) -> Vec<u8> {

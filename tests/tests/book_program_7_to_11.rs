@@ -19,9 +19,10 @@ use common::sphere::Sphere;
 use common::trace::{MAX_DEPTH, ray_color};
 use common::vec3::Color;
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
+use weekend_tests::compile_reference;
 
 const WIDTH: u32 = 32;
 const HEIGHT: u32 = 16;
@@ -45,19 +46,7 @@ struct Moments {
 
 fn reference_program() -> &'static PathBuf {
     static EXE: OnceLock<PathBuf> = OnceLock::new();
-    EXE.get_or_init(|| {
-        let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reference/book_ch07_11.cc");
-        let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("book_ch07_11");
-        let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
-        let status = Command::new(&cxx)
-            .args(["-O2", "-ffp-contract=off", "-o"])
-            .arg(&exe)
-            .arg(&src)
-            .status()
-            .unwrap_or_else(|e| panic!("this test needs a C++ compiler ({cxx}): {e}"));
-        assert!(status.success(), "compiling {}", src.display());
-        exe
-    })
+    EXE.get_or_init(|| compile_reference("book_ch07_11", Path::new(env!("CARGO_TARGET_TMPDIR"))))
 }
 
 /// The reference program's moments of every scene, its runs made side by side.

@@ -3,12 +3,10 @@
 //! where it could; a sphere of negative radius inside a glass one makes it a hollow bubble.
 
 use common::bug::Exhibit;
-use common::camera::Camera;
 use common::hittable::HittableList;
 use common::material::Material;
-use common::render::{RenderSettings, Rendered, render};
+use common::render::{RenderSettings, Rendered};
 use common::sphere::Sphere;
-use common::trace::Tracer;
 use common::vec3::{Color, Point3};
 
 /// The book's image size.
@@ -55,21 +53,8 @@ pub fn world() -> HittableList<Sphere<Material>> {
 }
 // ANCHOR_END: world
 
-/// Renders `world` through the book's fixed camera, each path at most
-/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces, with the book's tracer or one side of a
-/// bug-museum `exhibit`.
-#[must_use]
-pub fn render_world(
-    world: &HittableList<Sphere<Material>>,
-    settings: &RenderSettings,
-    exhibit: Option<Exhibit>,
-) -> Rendered {
-    let camera = Camera::AXIS_ALIGNED;
-    let tracer = Tracer::showing(exhibit);
-    render(settings, |u, v, sampler| {
-        tracer.ray_color(&camera.get_ray(u, v), world, sampler)
-    })
-}
+/// Chapter 8's renderer serves unchanged: glass is one more material, not a new tracer.
+pub use ch08_metal::render_world;
 
 /// Renders the chapter's scene with the sampling in `settings`, showing `exhibit` if there is
 /// one. Write it with `Gamma::Two` (or the exhibit's gamma).
