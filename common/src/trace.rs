@@ -16,37 +16,19 @@ pub const MAX_DEPTH: u32 = 50;
 /// point again through rounding error (shadow acne).
 pub const T_MIN: f64 = 0.001;
 
-// ANCHOR: ray_color
-/// The colour seen along `ray` in `world`, scattering at most `max_depth` times.
-///
-/// As in the book, the ray after the last allowed bounce is still traced: if it escapes it sees
-/// the sky, if it hits anything the path is black. A loop with a running product replaces the
-/// book's recursion: the same product (up to rounding order), without a stack frame per bounce.
+/// The colour seen along `ray` in `world`, scattering at most `max_depth` times, with the
+/// book's choices: [`Tracer::BOOK`] at that depth (see [`Tracer::ray_color`] for the loop).
+#[inline]
 pub fn ray_color<H>(ray: &Ray, world: &H, max_depth: u32, sampler: &mut Sampler) -> Color
 where
     H: Hittable<Material = Material> + ?Sized,
 {
-    let mut ray = *ray;
-    let mut throughput = Color::ONE;
-    for depth in 0..=max_depth {
-        sampler.count_ray();
-        let Some(rec) = world.hit(&ray, T_MIN, f64::INFINITY) else {
-            return throughput.mul_elem(background(&ray));
-        };
-        if depth == max_depth {
-            break;
-        }
-        match rec.material.scatter(&ray, &rec, &mut sampler.rng) {
-            Some(scatter) => {
-                throughput = throughput.mul_elem(scatter.attenuation);
-                ray = scatter.ray;
-            }
-            None => return Color::ZERO,
-        }
+    Tracer {
+        max_depth,
+        ..Tracer::BOOK
     }
-    Color::ZERO
+    .ray_color(ray, world, sampler)
 }
-// ANCHOR_END: ray_color
 
 /// What a path sees when it escapes the scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,8 +99,15 @@ impl Tracer {
         }
     }
 
-    /// The colour seen along `ray` in `world` under this tracer's choices; with
-    /// [`Tracer::BOOK`] it equals [`ray_color`] bit for bit.
+    // ANCHOR: ray_color
+    /// The colour seen along `ray` in `world`: follow it from surface to surface, multiplying in
+    /// each material's attenuation, until it escapes, is absorbed, or runs out of bounces.
+    ///
+    /// As in the book, the ray after the last allowed bounce is still traced: if it escapes it
+    /// sees the background, if it hits anything the path is black. A loop with a running product
+    /// replaces the book's recursion: the same product (up to rounding order), without a stack
+    /// frame per bounce.
+    #[inline]
     pub fn ray_color<H>(&self, ray: &Ray, world: &H, sampler: &mut Sampler) -> Color
     where
         H: Hittable<Material = Material> + ?Sized,
@@ -154,4 +143,5 @@ impl Tracer {
         }
         Color::ZERO
     }
+    // ANCHOR_END: ray_color
 }
