@@ -8,64 +8,98 @@
 //! the heuristic sees the cost and hangs the ground alone under the root. A full sweep is
 //! O(n log² n), a few milliseconds for thousands of spheres, so binning buys nothing here.
 //!
+//! The binary tree is then widened to four children a node (`build::widen`): the traversal
+//! tests a node's four boxes at once, with four-lane vector instructions, and a ray walks half
+//! as many levels. On the cover this is 1.5 times as fast as the binary tree it came from.
+//!
 //! The hierarchy returns exactly the hit the plain list returns: the nearest, and at equal t
 //! the sphere that comes first in the list (the list keeps the first of equal hits because it
 //! only accepts hits strictly nearer than the best so far).
+
+mod build;
 
 use crate::aabb::{Aabb, RayInverse};
 use crate::hittable::{HitRecord, Hittable, HittableList};
 use crate::ray::Ray;
 use crate::sphere::Sphere;
+use build::{Item, build, widen};
 
 /// The most spheres a leaf may hold.
 const MAX_LEAF: usize = 4;
-/// The cost of visiting a node (two box tests), relative to testing one sphere.
+/// The cost of visiting a node, relative to testing one sphere.
 const TRAVERSAL_COST: f64 = 1.0;
-/// Below this depth every node is a leaf, so the fixed traversal stack cannot overflow.
-const MAX_DEPTH: usize = 48;
-/// Room for the nodes a traversal defers: one per level.
-const STACK: usize = MAX_DEPTH + 2;
+/// Below this depth every node is a leaf, so a degenerate scene cannot make the build recurse
+/// without end.
+const MAX_DEPTH: usize = 32;
+/// How many children a node of the traversed tree has.
+const WIDTH: usize = 4;
 
 /// A reference to a subtree: a leaf's range of spheres, or an inner node.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Child {
     /// A leaf's first sphere, or an inner node's index.
     first: u32,
-    /// How many spheres a leaf holds; 0 for an inner node.
+    /// How many spheres a leaf holds; [`Child::INNER`] for an inner node.
     count: u32,
 }
 
-/// An inner node: the boxes of both children side by side, laid out by axis and then by child
-/// so one pass tests both (the compiler pairs the two lanes into SSE2 instructions).
+impl Child {
+    /// The `count` that marks an inner node.
+    const INNER: u32 = u32::MAX;
+    /// An unused slot of a node: an empty leaf (its box is empty, so no ray reaches it).
+    const NONE: Child = Child { first: 0, count: 0 };
+
+    /// A reference to inner node `index`.
+    fn inner(index: usize) -> Child {
+        Child {
+            first: index as u32,
+            count: Child::INNER,
+        }
+    }
+
+    /// Whether it is a leaf (perhaps an empty one).
+    #[inline(always)]
+    fn is_leaf(self) -> bool {
+        self.count != Child::INNER
+    }
+}
+
+/// A node of the traversed tree: the boxes of up to four children side by side, laid out by face
+/// and then by child, so one pass of vector instructions tests all four.
 #[derive(Clone, Copy, Debug)]
+#[repr(align(32))]
 struct Node {
-    min: [[f64; 2]; 3],
-    max: [[f64; 2]; 3],
-    children: [Child; 2],
+    /// `bounds[0][axis][k]` is child k's minimum along `axis`, `bounds[1][axis][k]` its maximum.
+    bounds: [[[f64; WIDTH]; 3]; 2],
+    children: [Child; WIDTH],
 }
 
 impl Node {
+    /// A node whose slots are all unused: empty boxes, which every ray misses.
+    const EMPTY: Node = Node {
+        bounds: [[[f64::INFINITY; WIDTH]; 3], [[f64::NEG_INFINITY; WIDTH]; 3]],
+        children: [Child::NONE; WIDTH],
+    };
+
     /// Where the ray enters each child's box within `(t_min, t_max)`; a miss is +∞.
-    #[inline]
-    fn entries(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; 2] {
-        let mut t0 = [t_min; 2];
-        let mut t1 = [t_max; 2];
+    #[inline(always)]
+    fn entries(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; WIDTH] {
+        let mut t0 = [t_min; WIDTH];
+        let mut t1 = [t_max; WIDTH];
         for axis in 0..3 {
             let (o, inv) = (ray.origin[axis], ray.inv_direction[axis]);
-            // The near face first, by the direction's sign (see `Aabb::entry` for why NaN
-            // bounds are dropped by these comparisons).
-            let (lo, hi) = if ray.negative[axis] {
-                (&self.max[axis], &self.min[axis])
-            } else {
-                (&self.min[axis], &self.max[axis])
-            };
-            for k in 0..2 {
+            // The near face first, by the direction's sign, picked by index, not by a branch.
+            let negative = ray.negative[axis];
+            let lo = &self.bounds[usize::from(negative)][axis];
+            let hi = &self.bounds[usize::from(!negative)][axis];
+            for k in 0..WIDTH {
                 let (near, far) = ((lo[k] - o) * inv, (hi[k] - o) * inv);
+                // As in `Aabb::entry`: a NaN bound fails these comparisons and is dropped.
                 t0[k] = if near > t0[k] { near } else { t0[k] };
                 t1[k] = if far < t1[k] { far } else { t1[k] };
             }
         }
-        [0, 1].map(|k| if t0[k] <= t1[k] { t0[k] } else { f64::INFINITY })
+        std::array::from_fn(|k| if t0[k] <= t1[k] { t0[k] } else { f64::INFINITY })
     }
 }
 
@@ -74,18 +108,9 @@ impl Node {
 pub struct Bvh<M> {
     nodes: Vec<Node>,
     root: Child,
-    bounds: Aabb,
-    /// The spheres in leaf order.
-    spheres: Vec<Sphere<M>>,
-    /// Each sphere's index in the list the hierarchy was built from: the tie-break.
-    order: Vec<u32>,
-}
-
-/// A sphere being sorted into the tree.
-#[derive(Clone, Copy)]
-struct Item {
-    index: u32,
-    bounds: Aabb,
+    /// The spheres in leaf order, each with its index in the list the hierarchy was built
+    /// from: the tie-break.
+    spheres: Vec<(Sphere<M>, u32)>,
 }
 
 impl<M> Bvh<M> {
@@ -102,20 +127,23 @@ impl<M> Bvh<M> {
                 bounds: Aabb::around(s),
             })
             .collect();
-        let mut nodes = Vec::with_capacity(spheres.len());
-        let (root, bounds) = build(&mut items, 0, &mut nodes, 0);
+        let mut binary = Vec::with_capacity(spheres.len());
+        let (root, _) = build(&mut items, 0, &mut binary, 0);
+        let mut nodes = Vec::with_capacity(binary.len());
+        let root = widen(&binary, root, &mut nodes);
         // Move the spheres into leaf order.
         let mut slots: Vec<Option<Sphere<M>>> = spheres.into_iter().map(Some).collect();
         let ordered = items
             .iter()
-            .map(|it| slots[it.index as usize].take().expect("each sphere once"))
+            .map(|it| {
+                let sphere = slots[it.index as usize].take().expect("each sphere once");
+                (sphere, it.index)
+            })
             .collect();
         Bvh {
             nodes,
             root,
-            bounds,
             spheres: ordered,
-            order: items.iter().map(|it| it.index).collect(),
         }
     }
 
@@ -144,88 +172,6 @@ impl<M> From<HittableList<Sphere<M>>> for Bvh<M> {
     }
 }
 
-/// Builds the subtree over `items` (starting at list position `offset`): its reference and box.
-fn build(items: &mut [Item], offset: usize, nodes: &mut Vec<Node>, depth: usize) -> (Child, Aabb) {
-    let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
-    let n = items.len();
-    let leaf = Child {
-        first: offset as u32,
-        count: n as u32,
-    };
-    if n <= 1 || depth >= MAX_DEPTH {
-        return (leaf, bounds);
-    }
-    let Some((axis, split, cost)) = best_split(items, bounds.half_area()) else {
-        return (leaf, bounds);
-    };
-    // A leaf costs one sphere test per sphere; split only if that is dearer.
-    if n <= MAX_LEAF && n as f64 <= cost {
-        return (leaf, bounds);
-    }
-    sort_along(items, axis);
-    let here = nodes.len();
-    nodes.push(Node {
-        min: [[0.0; 2]; 3],
-        max: [[0.0; 2]; 3],
-        children: [leaf; 2],
-    });
-    let (left, right) = items.split_at_mut(split);
-    let halves = [
-        build(left, offset, nodes, depth + 1),
-        build(right, offset + split, nodes, depth + 1),
-    ];
-    let node = &mut nodes[here];
-    for (k, (child, b)) in halves.into_iter().enumerate() {
-        node.children[k] = child;
-        let (lo, hi) = b.corners();
-        for axis in 0..3 {
-            node.min[axis][k] = lo[axis];
-            node.max[axis][k] = hi[axis];
-        }
-    }
-    (
-        Child {
-            first: here as u32,
-            count: 0,
-        },
-        bounds,
-    )
-}
-
-/// Sorts by centroid along `axis`, then by list position, so the build is deterministic.
-fn sort_along(items: &mut [Item], axis: usize) {
-    items.sort_unstable_by(|a, b| {
-        let (ca, cb) = (a.bounds.centroid()[axis], b.bounds.centroid()[axis]);
-        ca.total_cmp(&cb).then(a.index.cmp(&b.index))
-    });
-}
-
-/// The cheapest split by the surface area heuristic: (axis, how many go left, cost), with
-/// cost in units of one sphere test; `None` if there is nothing to split.
-fn best_split(items: &mut [Item], parent_area: f64) -> Option<(usize, usize, f64)> {
-    let n = items.len();
-    let mut best: Option<(usize, usize, f64)> = None;
-    let mut right_areas = vec![0.0; n];
-    for axis in 0..3 {
-        sort_along(items, axis);
-        let mut b = Aabb::EMPTY;
-        for i in (1..n).rev() {
-            b = b.union(items[i].bounds);
-            right_areas[i] = b.half_area();
-        }
-        let mut b = Aabb::EMPTY;
-        for i in 1..n {
-            b = b.union(items[i - 1].bounds);
-            let weighted = b.half_area() * i as f64 + right_areas[i] * (n - i) as f64;
-            let cost = TRAVERSAL_COST + weighted / parent_area.max(f64::MIN_POSITIVE);
-            if best.is_none_or(|(_, _, c)| cost < c) {
-                best = Some((axis, i, cost));
-            }
-        }
-    }
-    best
-}
-
 /// The next float above a positive `t` (∞ stays ∞): turns the open bound t < t_max into t ≤ t_max.
 #[inline]
 fn next_up(t: f64) -> f64 {
@@ -239,27 +185,76 @@ fn next_up(t: f64) -> f64 {
 impl<M> Hittable for Bvh<M> {
     type Material = M;
 
+    #[inline]
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
         if self.spheres.is_empty() {
             return None;
         }
-        let inv = RayInverse::new(ray);
-        self.bounds.entry(&inv, t_min, t_max)?;
+        // No test of the whole tree's box: the root node tests its children's boxes anyway.
+        let traversal = RayInverse::new(ray);
+        DEFERRED.with_borrow_mut(|stack| {
+            stack.clear();
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the processor has just been seen to support AVX2.
+                #[allow(unsafe_code)]
+                return unsafe { self.traverse_avx2(ray, &traversal, t_min, t_max, stack) };
+            }
+            self.traverse(ray, &traversal, t_min, t_max, stack)
+        })
+    }
+}
+
+thread_local! {
+    /// Each thread's stack of deferred subtrees, kept from ray to ray: no allocation per ray once
+    /// it has grown, and nothing to clear but its length.
+    static DEFERRED: std::cell::RefCell<Vec<(f64, Child)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl<M> Bvh<M> {
+    /// [`Bvh::traverse`] compiled for AVX2, which tests a node's four boxes in one instruction
+    /// per step instead of two.
+    ///
+    /// The program is built for every x86-64 processor, so the compiler may otherwise only use
+    /// 128-bit SSE2. Rust never fuses a multiply and an add unasked, and AVX2's sums, products,
+    /// square roots and comparisons are the same IEEE operations as SSE2's, so both compute the
+    /// same bits (`tests/tests/bvh.rs` compares the tree with the list on this processor).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn traverse_avx2(
+        &self,
+        ray: &Ray,
+        traversal: &RayInverse,
+        t_min: f64,
+        t_max: f64,
+        stack: &mut Vec<(f64, Child)>,
+    ) -> Option<HitRecord<'_, M>> {
+        self.traverse(ray, traversal, t_min, t_max, stack)
+    }
+
+    /// The nearest hit in `(t_min, t_max)`, walking the tree with `stack` (empty) for the
+    /// subtrees deferred, each with where the ray enters it.
+    #[inline(always)]
+    fn traverse(
+        &self,
+        ray: &Ray,
+        traversal: &RayInverse,
+        t_min: f64,
+        t_max: f64,
+        stack: &mut Vec<(f64, Child)>,
+    ) -> Option<HitRecord<'_, M>> {
         let mut closest = t_max;
         let mut best: Option<(u32, HitRecord<'_, M>)> = None;
-        // A fixed array, not a Vec: no allocation per ray.
-        let mut stack = [(self.root, 0.0f64); STACK];
-        let mut depth = 0;
         let mut child = self.root;
         loop {
-            if child.count > 0 {
-                let first = child.first as usize;
-                for k in first..first + child.count as usize {
+            if child.is_leaf() {
+                let leaf = child.first as usize..(child.first + child.count) as usize;
+                for (sphere, index) in &self.spheres[leaf] {
+                    let index = *index;
                     // Also take a hit at exactly the best t, to apply the list's tie rule.
-                    let Some(rec) = self.spheres[k].hit(ray, t_min, next_up(closest)) else {
+                    let Some(rec) = sphere.hit(ray, t_min, next_up(closest)) else {
                         continue;
                     };
-                    let index = self.order[k];
                     let wins = rec.t < closest
                         || best
                             .as_ref()
@@ -271,30 +266,57 @@ impl<M> Hittable for Bvh<M> {
                 }
             } else {
                 let node = &self.nodes[child.first as usize];
-                let [ta, tb] = node.entries(&inv, t_min, closest);
-                let [a, b] = node.children;
-                // Nearer child first: its hits shrink `closest` and may cull the other.
-                let (near, t_near, far, t_far) = if tb < ta {
-                    (b, tb, a, ta)
+                let t = node.entries(traversal, t_min, closest);
+                let hit = (0..WIDTH).fold(0u32, |m, k| m | u32::from(t[k] < f64::INFINITY) << k);
+                // Most nodes let the ray into one or two children: handle those without a sort.
+                // (Bit tricks, not `count_ones`: x86-64's baseline has no popcount instruction.)
+                let rest = hit & hit.wrapping_sub(1);
+                let children = if hit == 0 {
+                    0
+                } else if rest == 0 {
+                    1
+                } else if rest & rest.wrapping_sub(1) == 0 {
+                    2
                 } else {
-                    (a, ta, b, tb)
+                    3
                 };
-                if t_near < f64::INFINITY {
-                    if t_far < f64::INFINITY {
-                        stack[depth] = (far, t_far);
-                        depth += 1;
+                match children {
+                    0 => {}
+                    1 => {
+                        child = node.children[hit.trailing_zeros() as usize];
+                        continue;
                     }
-                    child = near;
-                    continue;
+                    2 => {
+                        let (a, b) = (
+                            hit.trailing_zeros() as usize,
+                            31 - hit.leading_zeros() as usize,
+                        );
+                        // Nearer child first: its hits shrink `closest` and may cull the other.
+                        let (near, far) = if t[b] < t[a] { (b, a) } else { (a, b) };
+                        stack.push((t[far], node.children[far]));
+                        child = node.children[near];
+                        continue;
+                    }
+                    _ => {
+                        // Push the hits farthest first (an insertion sort of at most four), so the
+                        // nearest is resumed first.
+                        let bottom = stack.len();
+                        for k in (0..WIDTH).filter(|&k| hit & 1 << k != 0) {
+                            stack.push((t[k], node.children[k]));
+                            let mut at = stack.len() - 1;
+                            while at > bottom && stack[at - 1].0 < t[k] {
+                                stack.swap(at, at - 1);
+                                at -= 1;
+                            }
+                        }
+                    }
                 }
             }
             // Resume the nearest deferred subtree that can still hold a nearer hit.
             loop {
-                if depth == 0 {
+                let Some((entry, deferred)) = stack.pop() else {
                     return best.map(|(_, rec)| rec);
-                }
-                depth -= 1;
-                let (deferred, entry) = stack[depth];
+                };
                 if entry <= closest {
                     child = deferred;
                     break;
@@ -339,7 +361,8 @@ mod tests {
         let list: HittableList<_> = spheres.iter().copied().collect();
         let bvh = Bvh::new(spheres.clone());
         assert_eq!(bvh.len(), spheres.len());
-        assert!(bvh.node_count() >= spheres.len() / MAX_LEAF);
+        // Not one leaf: a tree of L leaves has at least (L − 1)/(WIDTH − 1) nodes.
+        assert!(bvh.node_count() >= (spheres.len() / MAX_LEAF - 1) / (WIDTH - 1));
         let mut rng = pixel_rng(6, 1);
         let (mut hits, mut won_by_first) = (0, 0);
         for _ in 0..20_000 {
@@ -350,6 +373,16 @@ mod tests {
                 list.hit(&ray, 0.001, f64::INFINITY),
                 bvh.hit(&ray, 0.001, f64::INFINITY),
             );
+            // `hit` runs the AVX2 build where the processor has it; the portable one must agree.
+            let portable = bvh.traverse(
+                &ray,
+                &RayInverse::new(&ray),
+                0.001,
+                f64::INFINITY,
+                &mut Vec::new(),
+            );
+            let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
+            assert_eq!(key(&portable), key(&b));
             assert_eq!(a.is_some(), b.is_some());
             if let (Some(a), Some(b)) = (a, b) {
                 hits += 1;
@@ -371,16 +404,17 @@ mod tests {
         // ordering would otherwise hide.
         let twin = |material| Sphere::with_material(Vec3::new(0.0, 0.0, -3.0), 1.0, material);
         let (lo, hi) = Aabb::around(&twin(0)).corners();
+        let mut node = Node::EMPTY;
+        for axis in 0..3 {
+            node.bounds[0][axis][..2].fill(lo[axis]);
+            node.bounds[1][axis][..2].fill(hi[axis]);
+        }
+        node.children[..2]
+            .copy_from_slice(&[Child { first: 0, count: 1 }, Child { first: 1, count: 1 }]);
         let bvh = Bvh {
-            nodes: vec![Node {
-                min: lo.map(|x| [x; 2]),
-                max: hi.map(|x| [x; 2]),
-                children: [Child { first: 0, count: 1 }, Child { first: 1, count: 1 }],
-            }],
-            root: Child { first: 0, count: 0 },
-            bounds: Aabb::around(&twin(0)),
-            spheres: vec![twin(1), twin(0)],
-            order: vec![1, 0],
+            nodes: vec![node],
+            root: Child::inner(0),
+            spheres: vec![(twin(1), 1), (twin(0), 0)],
         };
         let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
         let rec = bvh.hit(&ray, 0.001, f64::INFINITY).unwrap();

@@ -1,11 +1,47 @@
 //! `cargo run --release -p weekend-bench --bin figures`: the closing figures. The cover at the
 //! book's settings (wall and CPU time, rays, Mrays/s), the speed-up from 1 to 2 threads and the
 //! cost of ten times the spheres, each pair measured side by side, interleaved, three times.
+//! First, in the same run, the book's algorithm in C++ on the same cover
+//! (`tests/reference/book_ch07_11.cc`, one thread, compiled here with `$CXX -O3 -march=native`
+//! as the book's program was measured), so the ratio to it is measured, not quoted.
 
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, SAMPLES, SIZE, render_with};
 use common::render::{RenderSettings, Rendered};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
 use weekend_bench::measure::{cpu_seconds, machine};
+
+/// The wall seconds the C++ program of the book's algorithm takes for the cover at the book's
+/// settings, or why it could not be run.
+fn book_program_seconds() -> Result<f64, String> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference/book_ch07_11.cc");
+    let exe = std::env::temp_dir().join(format!("weekend-book-cover-{}", std::process::id()));
+    let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
+    let built = Command::new(&cxx)
+        .args(["-O3", "-march=native", "-o"])
+        .arg(&exe)
+        .arg(&src)
+        .status()
+        .map_err(|e| format!("{cxx}: {e}"))?;
+    if !built.success() {
+        return Err(format!("{cxx} failed on {}", src.display()));
+    }
+    let start = Instant::now();
+    // It prints every pixel's mean and variance; that text is not wanted here.
+    let ran = Command::new(&exe)
+        .args(["12", "1200", "800", &SAMPLES.to_string(), "0"])
+        .stdout(Stdio::null())
+        .status();
+    let seconds = start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_file(&exe);
+    match ran {
+        Ok(status) if status.success() => Ok(seconds),
+        Ok(status) => Err(format!("the reference program exited with {status}")),
+        Err(e) => Err(e.to_string()),
+    }
+}
 
 /// Renders and returns the result with the CPU seconds it took (all threads).
 fn timed(grid: i32, accel: Accel, settings: &RenderSettings) -> (Rendered, f64) {
@@ -18,6 +54,11 @@ fn timed(grid: i32, accel: Accel, settings: &RenderSettings) -> (Rendered, f64) 
 fn main() {
     println!("machine: {machine}", machine = machine());
     let book = RenderSettings::new(SIZE.0, SIZE.1).jittered(SAMPLES);
+    let reference = book_program_seconds();
+    match &reference {
+        Ok(s) => println!("\nthe book's algorithm in C++, one thread, same cover: {s:.2} s wall"),
+        Err(e) => println!("\nthe book's algorithm in C++: not run ({e})"),
+    }
     println!(
         "\ncover, book settings ({}x{}, {} spp, seed 0), BVH, all threads:",
         SIZE.0, SIZE.1, SAMPLES
@@ -36,6 +77,12 @@ fn main() {
     }
     walls.sort_by(f64::total_cmp);
     println!("  fastest {:.3} s, median {:.3} s", walls[0], walls[1]);
+    if let Ok(s) = reference {
+        println!(
+            "  {:.1}x faster than the C++ program (the target is 40x)",
+            s / walls[0]
+        );
+    }
 
     let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
         println!("\n{label}:");
