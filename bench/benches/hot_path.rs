@@ -4,17 +4,19 @@
 use ch12_cover::scene::{Layout, world};
 use ch12_cover::{Accel, render_cover, render_with};
 use common::bvh::Bvh;
+use common::camera::Camera;
 use common::diffuse::Diffuse;
 use common::hittable::{HitRecord, Hittable};
 use common::material::{Material, Reflectance};
 use common::random::{PixelRng, pixel_rng, random_unit_vector, uniform};
 use common::ray::Ray;
-use common::render::RenderSettings;
+use common::render::{RenderSettings, Sampler, render};
 use common::sphere::Sphere;
+use common::trace::Tracer;
 use common::vec3::{Color, Vec3};
 use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
-use weekend_bench::dispatch::{boxed_both, boxed_hittables, boxed_materials, render_cover_dyn};
+use weekend_bench::dispatch::{boxed_both, boxed_hittables, boxed_materials, render_cover_plain};
 
 fn main() {
     divan::main();
@@ -119,7 +121,7 @@ fn small() -> RenderSettings {
     RenderSettings::new(60, 40).jittered(2).seed(1).threads(1)
 }
 
-#[divan::bench(args = ["list", "bvh"], sample_count = 10)]
+#[divan::bench(args = ["list", "bvh"], sample_count = 30)]
 fn cover_60x40_2spp(bencher: Bencher, accel: &str) {
     let accel = if accel == "bvh" {
         Accel::Bvh
@@ -130,35 +132,61 @@ fn cover_60x40_2spp(bencher: Bencher, accel: &str) {
     bencher.bench_local(|| render_with(world(Layout::Book), accel, &s).stats.rays);
 }
 
+/// Chapter 9's five spheres at 100 × 50, 8 samples, one thread: whether the small chapters'
+/// scenes would gain from the tree (they keep the list unless it is measured faster).
+#[divan::bench(args = ["list", "bvh"], sample_count = 20)]
+fn chapter9_100x50_8spp(bencher: Bencher, accel: &str) {
+    let list = ch09_dielectric::world();
+    let s = RenderSettings::new(100, 50).jittered(8).seed(1).threads(1);
+    let through = |world: &(dyn Fn(&Ray, &mut Sampler) -> Color + Sync)| {
+        render(&s, |u, v, sampler| {
+            world(&Camera::AXIS_ALIGNED.get_ray(u, v), sampler)
+        })
+        .stats
+        .rays
+    };
+    if accel == "bvh" {
+        let bvh = Bvh::from(list);
+        bencher.bench_local(|| through(&|r, s| Tracer::BOOK.ray_color(r, &bvh, s)));
+    } else {
+        bencher.bench_local(|| through(&|r, s| Tracer::BOOK.ray_color(r, &list, s)));
+    }
+}
+
 /// `dyn` against `enum`, on the book's list (485 hit calls per ray) and on the BVH.
 #[divan::bench(
-    args = ["enum_list", "dyn_hittable_list", "dyn_material_list", "dyn_both_list", "enum_bvh", "dyn_material_bvh"],
-    sample_count = 10
+    args = ["enum_list", "dyn_hittable_list", "dyn_material_list", "dyn_both_list", "enum_bvh", "dyn_material_bvh", "enum_bvh_tracer"],
+    sample_count = 30
 )]
 fn dispatch_cover_60x40_2spp(bencher: Bencher, variant: &str) {
     let list = world(Layout::Book);
     let s = small();
     match variant {
-        "enum_list" => bencher.bench_local(|| render_cover(&list, &s).stats.rays),
+        "enum_list" => bencher.bench_local(|| render_cover_plain(&list, &s).stats.rays),
         "dyn_hittable_list" => {
             let w = boxed_hittables(&list);
-            bencher.bench_local(|| render_cover(&w, &s).stats.rays);
+            bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
         }
         "dyn_material_list" => {
             let w = boxed_materials(&list);
-            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+            bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
         }
         "dyn_both_list" => {
             let w = boxed_both(&list);
-            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+            bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
         }
         "enum_bvh" => {
+            let w = Bvh::from(list.clone());
+            bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
+        }
+        "enum_bvh_tracer" => {
+            // The cover's own path: `common::trace::Tracer`, with the bug museum's switches.
             let w = Bvh::from(list.clone());
             bencher.bench_local(|| render_cover(&w, &s).stats.rays);
         }
         _ => {
             let w = Bvh::from(boxed_materials(&list));
-            bencher.bench_local(|| render_cover_dyn(&w, &s).stats.rays);
+            bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
         }
     }
 }

@@ -86,10 +86,32 @@ pub fn boxed_both(list: &HittableList<Sphere<Material>>) -> HittableList<BoxedBo
         .collect()
 }
 
-/// `common::trace::ray_color` for boxed materials: the same loop, a virtual call per bounce.
-pub fn ray_color_dyn<H>(ray: &Ray, world: &H, max_depth: u32, sampler: &mut Sampler) -> Color
+/// A material either design can bounce off: the enum directly, a boxed one through its vtable.
+pub trait Bounce: Sized {
+    /// The bounce of `ray` at `rec`, as `Material::scatter`.
+    fn bounce(&self, ray: &Ray, rec: &HitRecord<'_, Self>, rng: &mut PixelRng) -> Option<Scatter>;
+}
+
+impl Bounce for Material {
+    #[inline]
+    fn bounce(&self, ray: &Ray, rec: &HitRecord<'_, Self>, rng: &mut PixelRng) -> Option<Scatter> {
+        self.scatter(ray, rec, rng)
+    }
+}
+
+impl Bounce for BoxedMaterial {
+    #[inline]
+    fn bounce(&self, ray: &Ray, rec: &HitRecord<'_, Self>, rng: &mut PixelRng) -> Option<Scatter> {
+        self.scatter(ray, rec, rng)
+    }
+}
+
+/// The book's bounce loop (as `common::trace::ray_color` without the bug museum's switches), for
+/// either design, so the benchmark's variants differ in their dispatch and nothing else.
+pub fn ray_color_plain<H, M>(ray: &Ray, world: &H, max_depth: u32, sampler: &mut Sampler) -> Color
 where
-    H: Hittable<Material = BoxedMaterial> + ?Sized,
+    H: Hittable<Material = M> + ?Sized,
+    M: Bounce,
 {
     let mut ray = *ray;
     let mut throughput = Color::ONE;
@@ -101,7 +123,7 @@ where
         if depth == max_depth {
             break;
         }
-        match rec.material.scatter(&ray, &rec, &mut sampler.rng) {
+        match rec.material.bounce(&ray, &rec, &mut sampler.rng) {
             Some(scatter) => {
                 throughput = throughput.mul_elem(scatter.attenuation);
                 ray = scatter.ray;
@@ -112,16 +134,17 @@ where
     Color::ZERO
 }
 
-/// Renders the cover's view of `world`, whose materials are boxed.
+/// Renders the cover's view of `world` (enum or boxed materials) with [`ray_color_plain`].
 #[must_use]
-pub fn render_cover_dyn<H>(world: &H, settings: &RenderSettings) -> Rendered
+pub fn render_cover_plain<H, M>(world: &H, settings: &RenderSettings) -> Rendered
 where
-    H: Hittable<Material = BoxedMaterial> + Sync,
+    H: Hittable<Material = M> + Sync,
+    M: Bounce,
 {
     let camera = ch12_cover::camera(f64::from(settings.width) / f64::from(settings.height));
     render(settings, |u, v, sampler| {
         let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
-        ray_color_dyn(&ray, world, MAX_DEPTH, sampler)
+        ray_color_plain(&ray, world, MAX_DEPTH, sampler)
     })
 }
 
@@ -137,14 +160,22 @@ mod tests {
         let list = world(Layout::Book);
         let s = RenderSettings::new(24, 16).jittered(2).seed(4);
         let reference = render_cover(&list, &s).image;
-        assert_eq!(render_cover(&boxed_hittables(&list), &s).image, reference);
+        assert_eq!(render_cover_plain(&list, &s).image, reference);
         assert_eq!(
-            render_cover_dyn(&boxed_materials(&list), &s).image,
+            render_cover_plain(&boxed_hittables(&list), &s).image,
             reference
         );
-        assert_eq!(render_cover_dyn(&boxed_both(&list), &s).image, reference);
         assert_eq!(
-            render_cover_dyn(&common::bvh::Bvh::from(boxed_materials(&list)), &s).image,
+            render_cover_plain(&boxed_materials(&list), &s).image,
+            reference
+        );
+        assert_eq!(render_cover_plain(&boxed_both(&list), &s).image, reference);
+        assert_eq!(
+            render_cover_plain(&common::bvh::Bvh::from(boxed_materials(&list)), &s).image,
+            reference
+        );
+        assert_eq!(
+            render_cover_plain(&common::bvh::Bvh::from(list.clone()), &s).image,
             reference
         );
     }
