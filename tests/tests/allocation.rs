@@ -1,0 +1,86 @@
+//! Chapter 12 (beyond the book): the hot path allocates nothing per ray. An allocator that counts
+//! what it hands out watches two renders of the cover that trace eight times as many rays as each
+//! other; the allocations must not follow the rays.
+
+use ch12_cover::render_cover;
+use ch12_cover::scene::{Layout, world};
+use common::bvh::Bvh;
+use common::hittable::HittableList;
+use common::render::RenderSettings;
+use std::alloc::{GlobalAlloc, Layout as MemoryLayout, System};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The system allocator, counting its allocations.
+struct Counting;
+
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+// SAFETY: every call is passed unchanged to the system allocator, which upholds the contract.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: MemoryLayout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: as above.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: MemoryLayout) {
+        // SAFETY: as above.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: MemoryLayout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: as above.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+/// Allocations made and rays traced by one render of `world` at `samples` per pixel.
+fn allocations<H>(world: &H, samples: u32, threads: usize) -> (u64, u64)
+where
+    H: common::hittable::Hittable<Material = common::material::Material> + Sync,
+{
+    let settings = RenderSettings::new(48, 32)
+        .jittered(samples)
+        .seed(2)
+        .threads(threads);
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let rays = render_cover(world, &settings).stats.rays;
+    (ALLOCATIONS.load(Ordering::Relaxed) - before, rays)
+}
+
+/// Panics unless eight times the rays cost (almost) no more allocations.
+fn assert_flat<H>(name: &str, world: &H, threads: usize)
+where
+    H: common::hittable::Hittable<Material = common::material::Material> + Sync,
+{
+    // A first render grows the per-thread traversal stacks; those are kept, as they should be.
+    let _ = allocations(world, 1, threads);
+    let (few, few_rays) = allocations(world, 1, threads);
+    let (many, many_rays) = allocations(world, 8, threads);
+    let extra_rays = many_rays - few_rays;
+    eprintln!(
+        "{name}, {threads} thread(s): {few} allocations for {few_rays} rays, {many} for {many_rays}"
+    );
+    assert!(extra_rays > 20_000, "{name}: {extra_rays} more rays");
+    // The thread pool and the image allocate per render, not per ray. Allow the pool's own
+    // bookkeeping some slack: far below one allocation per thousand rays.
+    assert!(
+        many.abs_diff(few) < extra_rays / 1000,
+        "{name}, {threads} thread(s): {few} allocations for {few_rays} rays, {many} for {many_rays}"
+    );
+}
+
+#[test]
+fn tracing_rays_through_the_list_and_the_bvh_allocates_nothing_per_ray() {
+    let list: HittableList<_> = world(Layout::Book);
+    let bvh = Bvh::from(list.clone());
+    for threads in [1, 2] {
+        assert_flat("list", &list, threads);
+        assert_flat("bvh", &bvh, threads);
+    }
+}
