@@ -398,6 +398,62 @@ mod tests {
         assert!(won_by_first == hits);
     }
 
+    /// Hits by the list, the tree as `hit` runs it, and the tree's portable build, as bits.
+    fn three_ways(
+        list: &HittableList<Sphere<u32>>,
+        bvh: &Bvh<u32>,
+        ray: &Ray,
+    ) -> [Option<(u64, u32)>; 3] {
+        let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
+        let portable = bvh.traverse(
+            ray,
+            &RayInverse::new(ray),
+            0.001,
+            f64::INFINITY,
+            &mut Vec::new(),
+        );
+        [
+            key(list.hit(ray, 0.001, f64::INFINITY)),
+            key(bvh.hit(ray, 0.001, f64::INFINITY)),
+            key(portable),
+        ]
+    }
+
+    #[test]
+    fn rays_along_the_axes_and_in_the_boxes_planes_find_the_lists_hit() {
+        // A zero direction component makes its slab bounds ±∞ (and −0 makes them −∞ the other
+        // way round), and a ray starting in a box's face plane makes one of them 0·∞ = NaN.
+        // (Such a ray only grazes the box, which the padded sphere inside does not reach, so
+        // whether the NaN culls cannot change a hit; the sign of a zero can, and this catches it.)
+        let spheres = random_spheres(200, 9);
+        let list: HittableList<_> = spheres.iter().copied().collect();
+        let bvh = Bvh::new(spheres.clone());
+        let mut hits = 0;
+        for s in &spheres[..100] {
+            let b = Aabb::around(s);
+            for x in [b.min.x, b.max.x, s.center.x] {
+                let c = s.center;
+                for (o, d) in [
+                    (Vec3::new(x, c.y, -20.0), Vec3::new(0.0, 0.0, 1.0)),
+                    (Vec3::new(x, c.y, 30.0), Vec3::new(0.0, 0.0, -1.0)),
+                    (Vec3::new(x, 30.0, c.z), Vec3::new(0.0, -1.0, 0.0)),
+                    (Vec3::new(x, c.y, c.z), Vec3::new(0.0, 1.0, 0.0)),
+                ] {
+                    // The same direction with its zero components −0 instead of +0.
+                    let flip = |v: f64| if v == 0.0 { -0.0 } else { v };
+                    for d in [d, Vec3::new(flip(d.x), flip(d.y), flip(d.z))] {
+                        let [a, b, p] = three_ways(&list, &bvh, &Ray::new(o, d));
+                        assert_eq!(a, b, "from {o:?} along {d:?}");
+                        assert_eq!(a, p, "portable, from {o:?} along {d:?}");
+                        hits += usize::from(a.is_some());
+                    }
+                }
+            }
+        }
+        // Through every centre at least: the rays do meet spheres.
+        assert!(hits > 600, "{hits}");
+    }
+
     #[test]
     fn a_tie_across_leaves_goes_to_the_first_in_the_list() {
         // Built by hand so the later twin sits in the leaf visited first: a tie the build's
