@@ -1,5 +1,5 @@
-//! Chapter 12 (beyond the book): axis-aligned bounding boxes, the cheap test a bounding volume
-//! hierarchy makes before it tests the spheres inside.
+//! Chapter 12 (beyond the book): axis-aligned bounding boxes, which a bounding volume hierarchy
+//! builds from and tests (four at a time, in `bvh`) before it tests the spheres inside.
 
 use crate::ray::Ray;
 use crate::sphere::Sphere;
@@ -107,29 +107,6 @@ impl Aabb {
         }
         d.x * d.y + d.y * d.z + d.z * d.x
     }
-
-    /// Where the ray enters the box within `(t_min, t_max)`, or `None` if it misses it there.
-    ///
-    /// The slab test. A zero direction component gives ±∞ bounds, or NaN when the origin lies
-    /// on a face's plane; a NaN bound is ignored, so that bound then does not cull,
-    /// which errs on the side of testing the spheres inside.
-    #[inline]
-    #[must_use]
-    pub fn entry(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> Option<f64> {
-        let (lo, hi) = self.corners();
-        let (mut t0, mut t1) = (t_min, t_max);
-        for axis in 0..3 {
-            let (o, inv) = (ray.origin[axis], ray.inv_direction[axis]);
-            let (a, b) = ((lo[axis] - o) * inv, (hi[axis] - o) * inv);
-            // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN; the
-            // comparisons below are false for NaN, so it is dropped, and they compile to one
-            // maxsd/minsd each (f64::max's NaN rules cost several instructions).
-            let (near, far) = if ray.negative[axis] { (b, a) } else { (a, b) };
-            t0 = if near > t0 { near } else { t0 };
-            t1 = if far < t1 { far } else { t1 };
-        }
-        (t0 <= t1).then_some(t0)
-    }
 }
 
 /// A vector's components as an array.
@@ -147,46 +124,6 @@ mod tests {
             min: Vec3::splat(-1.0),
             max: Vec3::splat(1.0),
         }
-    }
-
-    #[test]
-    fn entry_is_where_the_ray_crosses_the_first_slab() {
-        let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
-        let t = unit_box().entry(&RayInverse::new(&ray), 0.0, f64::INFINITY);
-        assert_eq!(t, Some(2.0));
-        // From inside, the entry is t_min itself.
-        let inside = Ray::new(Vec3::ZERO, Vec3::new(0.3, -0.2, 1.0));
-        let t = unit_box().entry(&RayInverse::new(&inside), 0.001, f64::INFINITY);
-        assert_eq!(t, Some(0.001));
-    }
-
-    #[test]
-    fn misses_and_the_t_range_cull() {
-        let b = unit_box();
-        let away = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0));
-        assert!(
-            b.entry(&RayInverse::new(&away), 0.0, f64::INFINITY)
-                .is_none()
-        );
-        let beside = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
-        assert!(
-            b.entry(&RayInverse::new(&beside), 0.0, f64::INFINITY)
-                .is_none()
-        );
-        let toward = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
-        assert!(b.entry(&RayInverse::new(&toward), 0.0, 3.9).is_none());
-        assert!(b.entry(&RayInverse::new(&toward), 0.0, 4.1).is_some());
-    }
-
-    #[test]
-    fn a_ray_in_a_face_plane_is_not_culled_by_that_axis() {
-        // Direction 0 in x and the origin exactly on the x = 1 face: (1 − 1)·∞ is NaN.
-        let ray = Ray::new(Vec3::new(1.0, 0.0, -5.0), Vec3::new(0.0, 0.0, 1.0));
-        assert!(
-            unit_box()
-                .entry(&RayInverse::new(&ray), 0.0, f64::INFINITY)
-                .is_some()
-        );
     }
 
     #[test]

@@ -82,6 +82,10 @@ impl Node {
     };
 
     /// Where the ray enters each child's box within `(t_min, t_max)`; a miss is +∞.
+    ///
+    /// The slab test. A zero direction component gives ±∞ bounds, or NaN when the origin lies
+    /// on a face's plane; a NaN bound is ignored, so that bound then does not cull, which errs
+    /// on the side of testing the spheres inside.
     #[inline(always)]
     fn entries(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; WIDTH] {
         let mut t0 = [t_min; WIDTH];
@@ -94,7 +98,9 @@ impl Node {
             let hi = &self.bounds[usize::from(!negative)][axis];
             for k in 0..WIDTH {
                 let (near, far) = ((lo[k] - o) * inv, (hi[k] - o) * inv);
-                // As in `Aabb::entry`: a NaN bound fails these comparisons and is dropped.
+                // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN: these
+                // comparisons are false for it, so it is dropped, and they compile to one
+                // maxpd/minpd each (f64::max's NaN rules cost several instructions).
                 t0[k] = if near > t0[k] { near } else { t0[k] };
                 t1[k] = if far < t1[k] { far } else { t1[k] };
             }
@@ -187,6 +193,21 @@ impl<M> Hittable for Bvh<M> {
 
     #[inline]
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
+        self.nearest(ray, t_min, t_max).map(|(_, rec)| rec)
+    }
+
+    /// The list's answer: the nearest sphere's own bound, from its re-projected point.
+    fn hit_bounded(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(HitRecord<'_, M>, f64)> {
+        let (sphere, rec) = self.nearest(ray, t_min, t_max)?;
+        // The sphere's nearest root in (t_min, rec.t] is rec.t itself: the same hit, bounded.
+        sphere.hit_bounded(ray, t_min, next_up(rec.t))
+    }
+}
+
+impl<M> Bvh<M> {
+    /// The nearest hit in `(t_min, t_max)` and the sphere it is on.
+    #[inline]
+    fn nearest(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
         if self.spheres.is_empty() {
             return None;
         }
@@ -228,12 +249,12 @@ impl<M> Bvh<M> {
         t_min: f64,
         t_max: f64,
         stack: &mut Vec<(f64, Child)>,
-    ) -> Option<HitRecord<'_, M>> {
+    ) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
         self.traverse(ray, traversal, t_min, t_max, stack)
     }
 
-    /// The nearest hit in `(t_min, t_max)`, walking the tree with `stack` (empty) for the
-    /// subtrees deferred, each with where the ray enters it.
+    /// The nearest hit in `(t_min, t_max)` and the sphere it is on, walking the tree with
+    /// `stack` (empty) for the subtrees deferred, each with where the ray enters it.
     #[inline(always)]
     fn traverse(
         &self,
@@ -242,9 +263,10 @@ impl<M> Bvh<M> {
         t_min: f64,
         t_max: f64,
         stack: &mut Vec<(f64, Child)>,
-    ) -> Option<HitRecord<'_, M>> {
+    ) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
         let mut closest = t_max;
-        let mut best: Option<(u32, HitRecord<'_, M>)> = None;
+        // The winner so far: its index in the list, the sphere and the hit.
+        let mut best: Option<(u32, &Sphere<M>, HitRecord<'_, M>)> = None;
         let mut child = self.root;
         loop {
             if child.is_leaf() {
@@ -258,10 +280,10 @@ impl<M> Bvh<M> {
                     let wins = rec.t < closest
                         || best
                             .as_ref()
-                            .is_some_and(|(b, _)| rec.t == closest && index < *b);
+                            .is_some_and(|(b, _, _)| rec.t == closest && index < *b);
                     if wins {
                         closest = rec.t;
-                        best = Some((index, rec));
+                        best = Some((index, sphere, rec));
                     }
                 }
             } else {
@@ -315,7 +337,7 @@ impl<M> Bvh<M> {
             // Resume the nearest deferred subtree that can still hold a nearer hit.
             loop {
                 let Some((entry, deferred)) = stack.pop() else {
-                    return best.map(|(_, rec)| rec);
+                    return best.map(|(_, sphere, rec)| (sphere, rec));
                 };
                 if entry <= closest {
                     child = deferred;
@@ -374,16 +396,26 @@ mod tests {
                 bvh.hit(&ray, 0.001, f64::INFINITY),
             );
             // `hit` runs the AVX2 build where the processor has it; the portable one must agree.
-            let portable = bvh.traverse(
-                &ray,
-                &RayInverse::new(&ray),
-                0.001,
-                f64::INFINITY,
-                &mut Vec::new(),
-            );
+            let portable = bvh
+                .traverse(
+                    &ray,
+                    &RayInverse::new(&ray),
+                    0.001,
+                    f64::INFINITY,
+                    &mut Vec::new(),
+                )
+                .map(|(_, rec)| rec);
             let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
             assert_eq!(key(&portable), key(&b));
             assert_eq!(a.is_some(), b.is_some());
+            // The offset acne guard asks for the bound too: the tree must give the list's.
+            let bounded = |r: Option<(HitRecord<'_, u32>, f64)>| {
+                r.map(|(r, bound)| (r.t.to_bits(), *r.material, r.p, r.normal, bound.to_bits()))
+            };
+            assert_eq!(
+                bounded(list.hit_bounded(&ray, 0.0, f64::INFINITY)),
+                bounded(bvh.hit_bounded(&ray, 0.0, f64::INFINITY))
+            );
             if let (Some(a), Some(b)) = (a, b) {
                 hits += 1;
                 won_by_first += usize::from(*b.material < 1000);
@@ -405,13 +437,15 @@ mod tests {
         ray: &Ray,
     ) -> [Option<(u64, u32)>; 3] {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
-        let portable = bvh.traverse(
-            ray,
-            &RayInverse::new(ray),
-            0.001,
-            f64::INFINITY,
-            &mut Vec::new(),
-        );
+        let portable = bvh
+            .traverse(
+                ray,
+                &RayInverse::new(ray),
+                0.001,
+                f64::INFINITY,
+                &mut Vec::new(),
+            )
+            .map(|(_, rec)| rec);
         [
             key(list.hit(ray, 0.001, f64::INFINITY)),
             key(bvh.hit(ray, 0.001, f64::INFINITY)),
@@ -475,6 +509,58 @@ mod tests {
         let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
         let rec = bvh.hit(&ray, 0.001, f64::INFINITY).unwrap();
         assert_eq!((rec.t, *rec.material), (2.0, 0));
+    }
+
+    /// Where `ray` enters `b` within `(t_min, t_max)`, by a node holding `b` alone.
+    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+        let mut node = Node::EMPTY;
+        let (lo, hi) = b.corners();
+        for axis in 0..3 {
+            node.bounds[0][axis][0] = lo[axis];
+            node.bounds[1][axis][0] = hi[axis];
+        }
+        let t = node.entries(&RayInverse::new(ray), t_min, t_max);
+        // The empty slots are missed by every ray.
+        assert!(t[1..].iter().all(|&t| t == f64::INFINITY));
+        (t[0] < f64::INFINITY).then_some(t[0])
+    }
+
+    fn unit_box() -> Aabb {
+        Aabb {
+            min: Vec3::splat(-1.0),
+            max: Vec3::splat(1.0),
+        }
+    }
+
+    #[test]
+    fn entry_is_where_the_ray_crosses_the_first_slab() {
+        let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
+        assert_eq!(entry(unit_box(), &ray, 0.0, f64::INFINITY), Some(2.0));
+        // From inside, the entry is t_min itself.
+        let inside = Ray::new(Vec3::ZERO, Vec3::new(0.3, -0.2, 1.0));
+        assert_eq!(
+            entry(unit_box(), &inside, 0.001, f64::INFINITY),
+            Some(0.001)
+        );
+    }
+
+    #[test]
+    fn misses_and_the_t_range_cull() {
+        let b = unit_box();
+        let away = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0));
+        assert!(entry(b, &away, 0.0, f64::INFINITY).is_none());
+        let beside = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
+        assert!(entry(b, &beside, 0.0, f64::INFINITY).is_none());
+        let toward = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
+        assert!(entry(b, &toward, 0.0, 3.9).is_none());
+        assert!(entry(b, &toward, 0.0, 4.1).is_some());
+    }
+
+    #[test]
+    fn a_ray_in_a_face_plane_is_not_culled_by_that_axis() {
+        // Direction 0 in x and the origin exactly on the x = 1 face: (1 − 1)·∞ is NaN.
+        let ray = Ray::new(Vec3::new(1.0, 0.0, -5.0), Vec3::new(0.0, 0.0, 1.0));
+        assert!(entry(unit_box(), &ray, 0.0, f64::INFINITY).is_some());
     }
 
     #[test]
