@@ -3,4 +3,5 @@
 
 pub mod dispatch;
 pub mod measure;
+pub mod oracle;
 pub mod scenes;

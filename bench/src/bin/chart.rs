@@ -540,7 +540,10 @@ where
             .collect();
         chart
             .draw_series(LineSeries::new(line.clone(), color.stroke_width(2)))?
-            .label(format!("{accel:?}"))
+            .label(match accel {
+                Accel::List => "the book's list",
+                Accel::Bvh => "BVH",
+            })
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
             });
