@@ -1,10 +1,12 @@
 //! `dyn` against `enum`: the book's C++ design (an abstract material and an abstract hittable,
 //! called through pointers) rebuilt in Rust, to measure what the closed enum and the generic
-//! list save. Each `dyn` material builds the matching enum value locally and calls its
-//! `scatter`; the compiler folds that match away, so only the dispatch differs.
+//! list save. As in the book, each material is a type of its own behind the vtable. Its
+//! `scatter` builds the matching enum value and calls the enum's, so both designs do the same
+//! bounce and differ in how they reach it.
 
+use common::diffuse::Diffuse;
 use common::hittable::{HitRecord, Hittable, HittableList};
-use common::material::{Material, Scatter};
+use common::material::{Material, Reflectance, Scatter};
 use common::random::PixelRng;
 use common::ray::Ray;
 use common::render::{RenderSettings, Rendered, Sampler, render};
@@ -30,23 +32,93 @@ pub type BoxedHittable = Box<dyn Hittable<Material = Material> + Sync + Send>;
 /// A boxed hittable with boxed materials: the book's design throughout.
 pub type BoxedBoth = Box<dyn Hittable<Material = BoxedMaterial> + Sync + Send>;
 
-/// One of the book's materials behind a vtable.
-struct Wrapped(Material);
+/// The book's `lambertian` class.
+struct Lambertian {
+    albedo: Color,
+    diffuse: Diffuse,
+}
 
-impl DynMaterial for Wrapped {
+/// The book's `metal` class.
+struct Metal {
+    albedo: Color,
+    fuzz: f64,
+}
+
+/// The book's `dielectric` class.
+struct Dielectric {
+    refractive_index: f64,
+    reflectance: Reflectance,
+}
+
+/// `material`'s bounce, for the `dyn` material that has just built it.
+#[inline(always)]
+fn scatter_as(
+    material: &Material,
+    ray: &Ray,
+    rec: &HitRecord<'_, BoxedMaterial>,
+    rng: &mut PixelRng,
+) -> Option<Scatter> {
+    let enum_rec = HitRecord {
+        t: rec.t,
+        p: rec.p,
+        normal: rec.normal,
+        material,
+    };
+    material.scatter(ray, &enum_rec, rng)
+}
+
+impl DynMaterial for Lambertian {
     fn scatter(
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, BoxedMaterial>,
         rng: &mut PixelRng,
     ) -> Option<Scatter> {
-        let enum_rec = HitRecord {
-            t: rec.t,
-            p: rec.p,
-            normal: rec.normal,
-            material: &self.0,
+        let (albedo, diffuse) = (self.albedo, self.diffuse);
+        scatter_as(&Material::Lambertian { albedo, diffuse }, ray, rec, rng)
+    }
+}
+
+impl DynMaterial for Metal {
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, BoxedMaterial>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        let (albedo, fuzz) = (self.albedo, self.fuzz);
+        scatter_as(&Material::Metal { albedo, fuzz }, ray, rec, rng)
+    }
+}
+
+impl DynMaterial for Dielectric {
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, BoxedMaterial>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        let (refractive_index, reflectance) = (self.refractive_index, self.reflectance);
+        let material = Material::Dielectric {
+            refractive_index,
+            reflectance,
         };
-        self.0.scatter(ray, &enum_rec, rng)
+        scatter_as(&material, ray, rec, rng)
+    }
+}
+
+/// `material` as an object of its class.
+fn boxed(material: Material) -> BoxedMaterial {
+    match material {
+        Material::Lambertian { albedo, diffuse } => Box::new(Lambertian { albedo, diffuse }),
+        Material::Metal { albedo, fuzz } => Box::new(Metal { albedo, fuzz }),
+        Material::Dielectric {
+            refractive_index,
+            reflectance,
+        } => Box::new(Dielectric {
+            refractive_index,
+            reflectance,
+        }),
     }
 }
 
@@ -57,13 +129,7 @@ pub fn boxed_materials(
 ) -> HittableList<Sphere<BoxedMaterial>> {
     list.objects
         .iter()
-        .map(|s| {
-            Sphere::with_material(
-                s.center,
-                s.radius,
-                Box::new(Wrapped(s.material)) as BoxedMaterial,
-            )
-        })
+        .map(|s| Sphere::with_material(s.center, s.radius, boxed(s.material)))
         .collect()
 }
 
