@@ -10,7 +10,7 @@
 //!
 //! The binary tree is then widened to four children a node (`build::widen`): the traversal
 //! tests a node's four boxes at once, with four-lane vector instructions, and a ray walks half
-//! as many levels. On the cover this is 1.5 times as fast as the binary tree it came from.
+//! as many levels. On the cover this is about 1.6 times as fast as the binary tree it came from.
 //!
 //! The hierarchy returns exactly the hit the plain list returns: the nearest, and at equal t
 //! the sphere that comes first in the list (the list keeps the first of equal hits because it
@@ -239,7 +239,7 @@ impl<M> Bvh<M> {
     /// The program is built for every x86-64 processor, so the compiler may otherwise only use
     /// 128-bit SSE2. Rust never fuses a multiply and an add unasked, and AVX2's sums, products,
     /// square roots and comparisons are the same IEEE operations as SSE2's, so both compute the
-    /// same bits (`tests/tests/bvh.rs` compares the tree with the list on this processor).
+    /// same bits (the unit test `the_tree_finds_exactly_the_lists_hit` runs both against the list).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn traverse_avx2(

@@ -58,7 +58,7 @@ fn assert_flat<H>(name: &str, world: &H, threads: usize)
 where
     H: common::hittable::Hittable<Material = common::material::Material> + Sync,
 {
-    // A first render grows the per-thread traversal stacks; those are kept, as they should be.
+    // A warm-up: each render's pool starts new threads, whose stacks grow once per render.
     let _ = allocations(world, 1, threads);
     let (few, few_rays) = allocations(world, 1, threads);
     let (many, many_rays) = allocations(world, 8, threads);

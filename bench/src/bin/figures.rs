@@ -86,7 +86,11 @@ fn search_floor(book: Option<&BookProgram>) -> [f64; 4] {
     let mut best = [f64::INFINITY; 4];
     for _ in 0..5 {
         let cxx = book.map_or(Ok(f64::NAN), |b| b.seconds(settings.width, settings.height));
-        best[0] = best[0].min(cxx.unwrap_or(f64::NAN));
+        // NaN from the first round it could not run in (`f64::min` would drop a NaN).
+        best[0] = match cxx {
+            Ok(s) if !best[0].is_nan() => best[0].min(s),
+            _ => f64::NAN,
+        };
         let real = render_with(list.clone(), Accel::Bvh, &settings);
         assert_eq!(real.image.pixels(), recorded.image.pixels());
         best[1] = best[1].min(real.stats.elapsed.as_secs_f64());
@@ -148,13 +152,17 @@ fn main() {
         "\nfinding hits, cover 300x200, {SAMPLES} spp, one thread each, same image \
          (fastest of 5 rounds of the four, interleaved):"
     );
-    println!("  the C++ program              {cxx:.3} s");
+    if cxx.is_nan() {
+        println!("  the C++ program              not run (see above)");
+    } else {
+        println!("  the C++ program              {cxx:.3} s");
+    }
     for (name, seconds) in [
         ("ours, through the BVH", bvh),
         ("testing only the sphere hit", straight),
         ("with every hit handed over", free),
     ] {
-        // Two threads do twice one thread's work at best (measured below: 1.97-2.02x).
+        // Two threads do about twice one thread's work (measured below: 1.97-2.02x).
         println!(
             "  {name:<28} {seconds:.3} s, {:>3.0} % of the BVH's: {:.1}x the C++ program, \
              {:.1}x doubled for 2 threads",
