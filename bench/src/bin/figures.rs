@@ -1,6 +1,6 @@
 //! `cargo run --release -p weekend-bench --bin figures`: the closing figures. The cover at the
 //! book's settings (wall and CPU time, rays, Mrays/s), the speed-up from 1 to 2 threads and the
-//! cost of ten times the spheres, each pair measured side by side, interleaved, three times.
+//! cost of ten times the spheres, each pair measured side by side, interleaved, five times.
 //! First, in the same run, the book's algorithm in C++ on the same cover
 //! (`tests/reference/book_ch07_11.cc`, one thread, compiled here with `$CXX -O3 -march=native`
 //! as the book's program was measured), so the ratio to it is measured, not quoted.
@@ -175,7 +175,7 @@ fn main() {
     let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
         println!("\n{label}:");
         let mut best = [f64::INFINITY; 2];
-        for run in 1..=3 {
+        for run in 1..=5 {
             for (k, (name, grid, s)) in [&a, &b].into_iter().enumerate() {
                 let (r, cpu) = timed(*grid, Accel::Bvh, s);
                 let wall = r.stats.elapsed.as_secs_f64();
