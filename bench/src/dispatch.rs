@@ -50,60 +50,53 @@ struct Dielectric {
     reflectance: Reflectance,
 }
 
-/// `material`'s bounce, for the `dyn` material that has just built it.
-#[inline(always)]
-fn scatter_as(
-    material: &Material,
-    ray: &Ray,
-    rec: &HitRecord<'_, BoxedMaterial>,
-    rng: &mut PixelRng,
-) -> Option<Scatter> {
-    let enum_rec = HitRecord {
-        t: rec.t,
-        p: rec.p,
-        normal: rec.normal,
-        material,
-    };
-    material.scatter(ray, &enum_rec, rng)
+/// A material class of the `dyn` design: it knows which enum value it is.
+trait Class: Sync + Send {
+    /// The enum value of this material.
+    fn material(&self) -> Material;
 }
 
-impl DynMaterial for Lambertian {
-    fn scatter(
-        &self,
-        ray: &Ray,
-        rec: &HitRecord<'_, BoxedMaterial>,
-        rng: &mut PixelRng,
-    ) -> Option<Scatter> {
+impl Class for Lambertian {
+    fn material(&self) -> Material {
         let (albedo, diffuse) = (self.albedo, self.diffuse);
-        scatter_as(&Material::Lambertian { albedo, diffuse }, ray, rec, rng)
+        Material::Lambertian { albedo, diffuse }
     }
 }
 
-impl DynMaterial for Metal {
-    fn scatter(
-        &self,
-        ray: &Ray,
-        rec: &HitRecord<'_, BoxedMaterial>,
-        rng: &mut PixelRng,
-    ) -> Option<Scatter> {
+impl Class for Metal {
+    fn material(&self) -> Material {
         let (albedo, fuzz) = (self.albedo, self.fuzz);
-        scatter_as(&Material::Metal { albedo, fuzz }, ray, rec, rng)
+        Material::Metal { albedo, fuzz }
     }
 }
 
-impl DynMaterial for Dielectric {
-    fn scatter(
-        &self,
-        ray: &Ray,
-        rec: &HitRecord<'_, BoxedMaterial>,
-        rng: &mut PixelRng,
-    ) -> Option<Scatter> {
+impl Class for Dielectric {
+    fn material(&self) -> Material {
         let (refractive_index, reflectance) = (self.refractive_index, self.reflectance);
-        let material = Material::Dielectric {
+        Material::Dielectric {
             refractive_index,
             reflectance,
+        }
+    }
+}
+
+/// Each class's vtable entry, compiled once per class: the enum value it builds is that
+/// class's variant.
+impl<T: Class> DynMaterial for T {
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, BoxedMaterial>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        let material = self.material();
+        let enum_rec = HitRecord {
+            t: rec.t,
+            p: rec.p,
+            normal: rec.normal,
+            material: &material,
         };
-        scatter_as(&material, ray, rec, rng)
+        material.scatter(ray, &enum_rec, rng)
     }
 }
 
