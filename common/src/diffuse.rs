@@ -8,8 +8,10 @@ use crate::vec3::Vec3;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Diffuse {
     /// The book's: N plus a random point inside the unit ball. Its density is (2/π)·cos³θ, not
-    /// Lambert's cos θ/π (E[cos θ] is 0.8, not 2/3), so surfaces come out a little darker at
-    /// grazing angles; it is the default so the images match the book.
+    /// Lambert's cos θ/π (E[cos θ] is 0.8, not 2/3): whatever the view, it gathers more of the
+    /// light arriving near the normal, so a surface is darker wherever that light is dimmer than
+    /// the light from the sides (a contact shadow; under the book's sky, whose red and green fade
+    /// towards the zenith, anything facing up). It is the default so the images match the book.
     #[default]
     InBall,
     /// Exact Lambertian: N plus a random point *on* the unit sphere, cosine-distributed.

@@ -40,9 +40,11 @@ impl<M> Sphere<M> {
     // ANCHOR: roots
     /// The two ray parameters where the ray crosses the sphere, nearest first, if it does.
     ///
-    /// Solved in the forms that keep their precision: the discriminant from the distance of the
-    /// centre to the ray (not b² − ac, which cancels when the sphere is far or huge), and the
-    /// roots as q/a and c/q with q = −(b + sign(b)√Δ), so neither root subtracts near-equal terms.
+    /// Solved in the forms that keep their precision. The discriminant comes from the distance of
+    /// the centre to the ray, not from b² − ac, which cancels for a far sphere (distance ≫
+    /// radius); near the horizon of a huge near sphere both forms cancel alike. The roots are q/a
+    /// and c/q with q = −(b + sign(b)√Δ), so neither subtracts near-equal terms, as the book's
+    /// near root does for a huge sphere (there c ≪ b²).
     #[inline]
     #[must_use]
     pub fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
@@ -67,9 +69,9 @@ impl<M> Sphere<M> {
     // ANCHOR_END: roots
 
     /// The roots as the book computes them, kept to show where they fail: the discriminant
-    /// b² − 4ac (which cancels catastrophically when the sphere is far or huge, misclassifying
-    /// rays near its silhouette) and (−b ∓ √Δ)/2a (whose near root cancels when the ray starts
-    /// close to the surface).
+    /// b² − 4ac (which cancels catastrophically for a far sphere, misclassifying rays near its
+    /// silhouette) and (−b ∓ √Δ)/2a (whose near root cancels when 4ac ≪ b², as for a ray that
+    /// starts close to the surface or near a huge sphere).
     #[must_use]
     pub fn roots_book(&self, ray: &Ray) -> Option<(f64, f64)> {
         let oc = ray.origin - self.center;

@@ -1,8 +1,11 @@
 //! What the book's pages say about the 2016 text of chapters 1 to 6, measured: each test is cited
-//! by the page that makes the claim.
+//! by the page that makes the claim, and each figure a page quotes is computed here.
 
+use common::background::background;
 use common::camera::Camera;
+use common::image::to_byte;
 use common::vec3::Point3;
+use common::Ray;
 
 const NX: u32 = 200;
 const NY: u32 = 100;
@@ -86,4 +89,48 @@ fn the_books_images_are_sampled_at_pixel_corners() {
     // With centres the picture would be its own mirror image; with corners it is not.
     assert!(off_by_half > 0);
     eprintln!("pixels that differ from their centre-mirror: {off_by_half}");
+}
+
+#[test]
+fn chapter_1s_corners_are_dark_blue_and_nearly_yellow() {
+    // The file's first pixel is the top-left one; the bottom-left corner, r = g = 0, keeps the
+    // constant blue 0.2: int(255.99 · 0.2) = 51, a dark blue rather than black.
+    let image = ch01_output_image::render_gradient(&common::render::RenderSettings::new(NX, NY)).image;
+    let bytes = |i, j| {
+        let c = image.get(i, j);
+        [to_byte(c.x), to_byte(c.y), to_byte(c.z)]
+    };
+    assert_eq!(bytes(0, 0), [0, 0, 51], "bottom left");
+    // Red and green stop one step short of 1: 199/200 and 99/100.
+    assert_eq!(bytes(NX - 1, NY - 1), [254, 253, 51], "top right");
+    assert_eq!(bytes(NX - 1, 0), [254, 0, 51], "bottom right");
+    assert_eq!(bytes(0, NY - 1), [0, 253, 51], "top left");
+}
+
+/// The sky's blend weight t = 0.5 · (unit(d).y + 1) for the ray through image point (u, v) of the
+/// book's fixed camera, read back from the colour (its red is 1 − t/2).
+fn sky_t(u: f64, v: f64) -> f64 {
+    let ray = Camera::AXIS_ALIGNED.get_ray(u, v);
+    2.0 * (1.0 - background(&ray).x)
+}
+
+#[test]
+fn the_sky_fades_toward_the_sides_because_the_image_plane_is_flat() {
+    // Normalising the direction first changes nothing: background() normalises anyway.
+    for (u, v) in [(0.0, 1.0), (0.5, 0.5), (1.0, 0.0), (0.3, 0.8)] {
+        let ray = Camera::AXIS_ALIGNED.get_ray(u, v);
+        let unit = Ray::new(ray.origin, ray.direction.normalize());
+        assert!((background(&ray) - background(&unit)).length() < 1e-15);
+    }
+    // On the flat 4 × 2 rectangle a corner is √6 from the eye, the middle of the top edge √2:
+    // the corner ray leans sideways, its unit y is smaller, and its t is nearer the horizon's 0.5.
+    let t = |u, v| format!("{:.2}", sky_t(u, v));
+    assert_eq!(t(0.5, 1.0), "0.85", "top edge, centre");
+    assert_eq!(t(0.0, 1.0), "0.70", "top left corner");
+    assert_eq!(t(1.0, 1.0), "0.70", "top right corner");
+    assert_eq!(t(0.5, 0.5), "0.50", "centre");
+    assert_eq!(t(0.5, 0.0), "0.15", "bottom edge, centre");
+    assert_eq!(t(0.0, 0.0), "0.30", "bottom left corner");
+    // So the top corners are whiter than the top middle (smaller t), the bottom corners bluer.
+    assert!(sky_t(0.0, 1.0) < sky_t(0.5, 1.0) && sky_t(0.0, 0.0) > sky_t(0.5, 0.0));
 }

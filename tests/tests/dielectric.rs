@@ -88,15 +88,33 @@ fn schlick_against_exact_fresnel() {
         }
     }
     eprintln!(
-        "max |Schlick − Fresnel|: entering {entering:.5}; leaving, book's cosine {book:.5} \
-         (at {book_at:.2}°, critical {critical:.3}°); leaving, outside cosine {outside:.5}"
+        "max |Schlick − Fresnel| on a 0.01° grid: entering {entering:.5}; leaving, book's cosine \
+         {book:.5} (at {book_at:.2}°, critical {critical:.7}°); leaving, outside cosine {outside:.5}"
     );
     assert!(entering < 0.036);
     assert!(outside < 0.036);
-    // The known failure of the book's cosine: near the critical angle it is wrong by ~0.95.
-    assert!(
-        book > 0.9,
-        "the book's leaving cosine came out accurate: {book}"
+    assert_eq!(format!("{entering:.4} {outside:.4}"), "0.0357 0.0357");
+    assert_eq!(format!("{critical:.4}"), "41.8103");
+    // The grid's 0.940 at 41.81° is only where the grid stops. Closer to the critical angle the
+    // exact share goes to 1 while the book's stays at Schlick's value for the cosine
+    // η·cos θc = √5/2 > 1, just under 0.04: the gap grows towards 1 − that, about 0.960, which no
+    // angle reaches (beyond θc both reflect everything).
+    let gap = |deg: f64| {
+        let c = deg.to_radians().cos();
+        fresnel(c, N, 1.0) - schlick(N * c, N)
+    };
+    let supremum = 1.0 - schlick(N * (1.0 / N).asin().cos(), N);
+    assert_eq!(format!("{supremum:.4}"), "0.9600");
+    let mut last = gap(critical - 1e-2);
+    for k in 3..=10 {
+        let g = gap(critical - 10f64.powi(-k));
+        assert!(last < g && g < supremum, "at θc − 1e-{k}°: {g}");
+        last = g;
+    }
+    assert!(supremum - last < 1e-4, "{last}");
+    assert_eq!(
+        format!("{:.3} {:.4}", gap(41.81), gap(41.810_31)),
+        "0.940 0.9575"
     );
 }
 

@@ -2,10 +2,15 @@
 //! program does with `--bug NAME`, beside the same chapter with `--fix NAME`; both are pinned by
 //! snapshots and the error the mistake makes is measured.
 //!
-//! Figures are at 100 × 50 pixels and 32 samples per pixel, seed 1 for both sides; the noise
-//! floor is the RMSE between the fix at seeds 1 and 2 (what sampling noise alone gives). Each is
-//! also given on 10 × 10 block means (10 × 5 blocks), where noise falls about tenfold and a
-//! systematic shift stays: the subtle mistakes are below the noise per pixel but not there.
+//! Figures are at 100 × 50 pixels and 32 samples per pixel. Both sides are pinned at seed 1; the
+//! error is measured between renders with independent random numbers, the bug at seed 1 against
+//! the fix at seed 2, and the noise floor the same way, the fix at seed 1 against the fix at
+//! seed 2 (what sampling noise alone gives). Comparing bug and fix at one seed would share their
+//! random numbers, cancel part of the noise and set the difference against a floor measured
+//! without that help. Each is also given on 10 × 10 block means (10 × 5 blocks), where noise
+//! falls about tenfold and a systematic shift stays: the subtle mistakes are below the noise per
+//! pixel but not there. RMSE is taken on the displayed (gamma-encoded) values, the bias on the
+//! linear ones.
 
 use clap::ValueEnum;
 use clap::{Args, Command, FromArgMatches};
@@ -73,9 +78,9 @@ fn flag(which: &str, bug: Bug) -> Vec<String> {
 
 /// What an exhibit measured.
 struct Measured {
-    /// RMSE bug vs fix, per pixel (displayed values).
+    /// RMSE of the bug at seed 1 against the fix at seed 2, per pixel (displayed values).
     error: f64,
-    /// RMSE of the fix against itself at another seed.
+    /// RMSE of the fix at seed 1 against the fix at seed 2: independent renders, like `error`.
     floor: f64,
     /// Both on 10 × 10 block means.
     block_error: f64,
@@ -111,12 +116,13 @@ fn measure(bug: Bug) -> Measured {
     let name = format!("{bug:?}");
     assert_snapshot!(format!("{name}_bug"), summary(&settings(1), &b, gb));
     assert_snapshot!(format!("{name}_fix"), summary(&settings(1), &f, gf));
-    let error = rmse(&b, gb, &f, gf);
-    let floor = rmse(&f2, gf, &f, gf);
+    // Each pair of renders is independent: the bug and the fix differ in seed as the two fixes do.
+    let error = rmse(&b, gb, &f2, gf);
+    let floor = rmse(&f, gf, &f2, gf);
     let bias = mean_color(&b) - mean_color(&f);
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
-    let block_error = rmse(&bb, gb, &fb, gf);
-    let block_floor = rmse(&f2b, gf, &fb, gf);
+    let block_error = rmse(&bb, gb, &f2b, gf);
+    let block_floor = rmse(&fb, gf, &f2b, gf);
     eprintln!(
         "{name:>18}: RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise \
          {block_floor:.4}); mean bug − fix ({:+.4}, {:+.4}, {:+.4}); the book is the {book_side}",
@@ -199,8 +205,8 @@ fn leaving_schlick_at_more_samples() {
     let (f, _) = chapter(bug, &flag("fix", bug), &s(1));
     let (f2, _) = chapter(bug, &flag("fix", bug), &s(2));
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
-    let (e, n) = (rmse(&bb, g, &fb, g), rmse(&f2b, g, &fb, g));
-    let (error, floor) = (rmse(&b, g, &f, g), rmse(&f2, g, &f, g));
+    let (e, n) = (rmse(&bb, g, &f2b, g), rmse(&fb, g, &f2b, g));
+    let (error, floor) = (rmse(&b, g, &f2, g), rmse(&f, g, &f2, g));
     eprintln!(
         "LeavingSchlick at 512 spp: RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})"
     );

@@ -14,8 +14,9 @@ pub const SIZE: (u32, u32) = (200, 100);
 /// Whether `ray` meets the sphere at `center` of `radius` anywhere on its line.
 ///
 /// |origin + t·d − center|² = r² is a·t² + b·t + c = 0 with the coefficients below; it has real
-/// roots exactly when the discriminant b² − 4ac is positive. (Roots behind the camera count too:
-/// the chapter does not yet look at `t`.)
+/// roots exactly when the discriminant b² − 4ac is not negative. The book asks for a positive one,
+/// so a tangent ray (one double root) counts as a miss. (Roots behind the camera count too: the
+/// chapter does not yet look at `t`.)
 #[must_use]
 pub fn hit_sphere(center: Point3, radius: f64, ray: &Ray) -> bool {
     let oc = ray.origin - center;

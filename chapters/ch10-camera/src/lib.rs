@@ -17,7 +17,7 @@ pub const SAMPLES: u32 = 100;
 /// Which of the chapter's images to draw.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum Scene {
-    /// Two touching spheres, blue and red, filling a 90° field of view.
+    /// Two touching spheres, blue and red, as tall as a 90° field of view.
     Fov,
     /// Chapter 9's spheres seen from above and to the left, at a 90° field of view.
     LookAt,
@@ -27,8 +27,9 @@ pub enum Scene {
 }
 
 // ANCHOR: fov_world
-/// The field-of-view scene: two spheres of radius cos(π/4) whose edges meet at x = 0, so at
-/// 90° the view is exactly as wide as the pair.
+/// The field-of-view scene: two spheres of radius R = cos(π/4) whose edges meet at x = 0. At 90°
+/// each silhouette just touches the top and bottom edges (on the plane z = −1 it reaches
+/// y = R/√(1 − R²) = 1) and runs off its side of the view (to x = ±2√2, the edge being at ±2).
 #[must_use]
 pub fn fov_world() -> HittableList<Sphere<Material>> {
     let r = std::f64::consts::FRAC_PI_4.cos();
