@@ -1,11 +1,11 @@
 //! What the book's pages say about the 2016 text of chapters 1 to 6, measured: each test is cited
 //! by the page that makes the claim, and each figure a page quotes is computed here.
 
+use common::Ray;
 use common::background::background;
 use common::camera::Camera;
 use common::image::to_byte;
 use common::vec3::Point3;
-use common::Ray;
 
 const NX: u32 = 200;
 const NY: u32 = 100;
@@ -95,7 +95,8 @@ fn the_books_images_are_sampled_at_pixel_corners() {
 fn chapter_1s_corners_are_dark_blue_and_nearly_yellow() {
     // The file's first pixel is the top-left one; the bottom-left corner, r = g = 0, keeps the
     // constant blue 0.2: int(255.99 · 0.2) = 51, a dark blue rather than black.
-    let image = ch01_output_image::render_gradient(&common::render::RenderSettings::new(NX, NY)).image;
+    let image =
+        ch01_output_image::render_gradient(&common::render::RenderSettings::new(NX, NY)).image;
     let bytes = |i, j| {
         let c = image.get(i, j);
         [to_byte(c.x), to_byte(c.y), to_byte(c.z)]

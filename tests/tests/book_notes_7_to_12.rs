@@ -69,7 +69,11 @@ fn the_in_ball_bounce_sees_a_bluer_sky_above_an_open_surface() {
 fn edge(world: &impl Hittable, inside: (f64, f64), outside: (f64, f64)) -> (f64, f64) {
     let hits = |(x, y): (f64, f64)| {
         world
-            .hit(&Ray::new(Vec3::ZERO, Vec3::new(x, y, -1.0)), 0.0, f64::INFINITY)
+            .hit(
+                &Ray::new(Vec3::ZERO, Vec3::new(x, y, -1.0)),
+                0.0,
+                f64::INFINITY,
+            )
             .is_some()
     };
     assert!(hits(inside) && !hits(outside));
@@ -90,7 +94,14 @@ fn at_90_degrees_the_fov_spheres_touch_top_and_bottom_and_run_off_the_sides() {
     // The silhouette's highest point, over a fine sweep of x: a radius-R sphere at (R, 0, −1)
     // reaches y = R/√(1 − R²), which is 1 for R = cos(π/4): it just touches the top edge.
     let top = (1..2800)
-        .map(|k| edge(&world, (f64::from(k) * 1e-3, 0.0), (f64::from(k) * 1e-3, 3.0)).1)
+        .map(|k| {
+            edge(
+                &world,
+                (f64::from(k) * 1e-3, 0.0),
+                (f64::from(k) * 1e-3, 3.0),
+            )
+            .1
+        })
         .fold(0.0, f64::max);
     // The outer edge along y = 0 is at 2R/(1 − R²) = 2√2, beyond the side edge at 2.
     let side = edge(&world, (1.0, 0.0), (4.0, 0.0)).0;
@@ -116,7 +127,10 @@ fn depth(camera: &Camera, p: Point3) -> f64 {
 /// image `rows` pixels high: a ray from the lens's rim through `p` meets the plane of focus
 /// that far from the pinhole ray through `p`.
 fn blur_pixels(camera: &Camera, p: Point3, rows: u32) -> f64 {
-    let focus = depth(camera, camera.lower_left_corner + 0.5 * camera.horizontal + 0.5 * camera.vertical);
+    let focus = depth(
+        camera,
+        camera.lower_left_corner + 0.5 * camera.horizontal + 0.5 * camera.vertical,
+    );
     let on_plane = |from: Point3| {
         let d = p - from;
         let axis_step = depth(camera, p) - depth(camera, from);
@@ -185,7 +199,10 @@ fn defocus_from_the_centre_smears_every_depth_alike() {
     for k in 0..20_000 {
         let (s, t) = (f64::from(k % 200) / 200.0, f64::from(k / 200) / 100.0);
         let ray = bug.camera_ray(&camera, s, t, &mut rng);
-        assert_eq!(ray.origin, camera.origin, "the mistake starts every ray at the centre");
+        assert_eq!(
+            ray.origin, camera.origin,
+            "the mistake starts every ray at the centre"
+        );
         // It is a pinhole ray, so its points at every depth show at one image point.
         let (near, far) = (image_point(ray.at(0.1)), image_point(ray.at(10.0)));
         assert!((near.0 - far.0).abs() < 1e-9 && (near.1 - far.1).abs() < 1e-9);
@@ -213,7 +230,10 @@ fn through_glass(ball: &Sphere, ray: Ray) -> Option<Ray> {
     let enter = ball.hit(&ray, 1e-9, f64::INFINITY)?;
     let inside = Ray::new(enter.p, refract(ray.direction, enter.normal, 1.0 / n)?);
     let leave = ball.hit(&inside, 1e-9, f64::INFINITY)?;
-    Some(Ray::new(leave.p, refract(inside.direction, -leave.normal, n)?))
+    Some(Ray::new(
+        leave.p,
+        refract(inside.direction, -leave.normal, n)?,
+    ))
 }
 
 #[test]
@@ -224,7 +244,10 @@ fn a_glass_ball_shows_the_world_upside_down() {
     let centre = through_glass(&ball, Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0)))
         .expect("the centre ray passes");
     assert!(centre.direction.normalize().dot(Vec3::new(0.0, 0.0, -1.0)) > 1.0 - 1e-12);
-    assert!((centre.origin.z + 1.5).abs() < 1e-12, "it leaves the back at z = −1.5");
+    assert!(
+        (centre.origin.z + 1.5).abs() < 1e-12,
+        "it leaves the back at z = −1.5"
+    );
     // Rays through the upper half of the ball leave heading down, and the lower half up.
     for k in 1..10 {
         let y = 0.05 * f64::from(k);

@@ -123,29 +123,53 @@ fn measure(bug: Bug) -> Measured {
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
     let block_error = rmse(&bb, gb, &f2b, gf);
     let block_floor = rmse(&fb, gf, &f2b, gf);
-    eprintln!(
-        "{name:>18}: RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise \
-         {block_floor:.4}); mean bug − fix ({:+.4}, {:+.4}, {:+.4}); the book is the {book_side}",
-        bias.x, bias.y, bias.z
-    );
-    Measured {
+    let m = Measured {
         error,
         floor,
         block_error,
         block_floor,
         bias,
+    };
+    eprintln!("{name:>18}: {}; the book is the {book_side}", m.figures());
+    m
+}
+
+impl Measured {
+    /// The figures as the book's pages and the README quote them: a test pins each line, so a
+    /// change that moves one fails here before it leaves a page wrong.
+    fn figures(&self) -> String {
+        let Measured {
+            error,
+            floor,
+            block_error,
+            block_floor,
+            bias,
+        } = self;
+        format!(
+            "RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise {block_floor:.4}); \
+             mean bug − fix ({:+.4}, {:+.4}, {:+.4})",
+            bias.x, bias.y, bias.z
+        )
     }
 }
 
 #[test]
 fn acne() {
     let m = measure(Bug::Acne);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0413 (noise 0.0159); blocks 0.0340 (noise 0.0015); mean bug − fix (-0.0194, -0.0249, -0.0333)"
+    );
     assert!(m.error > m.floor && m.bias.x < 0.0, "self-hits darken");
 }
 
 #[test]
 fn no_gamma() {
     let m = measure(Bug::NoGamma);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1837 (noise 0.0159); blocks 0.1833 (noise 0.0015); mean bug − fix (+0.0000, +0.0000, +0.0000)"
+    );
     // The linear values are the same; only the file is darker (√c > c below 1).
     assert!(m.error > 10.0 * m.floor && m.bias == Color::ZERO);
 }
@@ -153,12 +177,29 @@ fn no_gamma() {
 #[test]
 fn cos3_diffuse() {
     let m = measure(Bug::Cos3Diffuse);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0225 (noise 0.0168); blocks 0.0118 (noise 0.0017); mean bug − fix (-0.0056, -0.0035, -0.0002)"
+    );
     assert!(m.block_error > m.block_floor);
+    // The lobe crowds towards the normal; under this sky, whose blue is 1 everywhere while red
+    // and green fall towards the zenith by 1/2 and 3/10 per unit of t, that darkens red and
+    // green in about the ratio 5 : 3 and leaves blue nearly alone.
+    let ratio = m.bias.x / m.bias.y;
+    assert!(
+        m.bias.x < 0.0 && (ratio - 5.0 / 3.0).abs() < 0.2,
+        "ratio {ratio}"
+    );
+    assert!(m.bias.z.abs() < m.bias.y.abs() / 10.0);
 }
 
 #[test]
 fn fuzz_absorbed() {
     let m = measure(Bug::FuzzAbsorbed);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0331 (noise 0.0262); blocks 0.0134 (noise 0.0026); mean bug − fix (-0.0112, -0.0096, -0.0027)"
+    );
     assert!(m.block_error > m.block_floor);
     assert!(
         m.bias.x < 0.0,
@@ -169,12 +210,20 @@ fn fuzz_absorbed() {
 #[test]
 fn glass_attenuation() {
     let m = measure(Bug::GlassAttenuation);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1901 (noise 0.0323); blocks 0.1559 (noise 0.0037); mean bug − fix (+0.0000, +0.0000, -0.1110)"
+    );
     assert!(m.error > m.floor && m.bias.z < 0.0 && m.bias.x == 0.0);
 }
 
 #[test]
 fn never_reflects() {
     let m = measure(Bug::NeverReflects);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1237 (noise 0.0323); blocks 0.0509 (noise 0.0037); mean bug − fix (-0.0202, -0.0262, -0.0164)"
+    );
     assert!(
         m.error > m.floor && m.bias.x < 0.0,
         "what should reflect is absorbed"
@@ -184,20 +233,28 @@ fn never_reflects() {
 #[test]
 fn leaving_schlick() {
     let m = measure(Bug::LeavingSchlick);
-    // Only rays leaving glass near its critical angle differ: a small change, below the noise
-    // at this count (`leaving_schlick_at_more_samples` shows it above).
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0344 (noise 0.0338); blocks 0.0035 (noise 0.0032); mean bug − fix (+0.0006, +0.0006, +0.0009)"
+    );
+    // Only rays leaving glass near its critical angle differ: a small change, no more than the
+    // noise at this count (`leaving_schlick_at_more_samples` shows it above).
     assert!(m.error > 0.0);
 }
 
 #[test]
 fn defocus_from_centre() {
     let m = measure(Bug::DefocusFromCentre);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1486 (noise 0.0310); blocks 0.1194 (noise 0.0036); mean bug − fix (+0.0060, +0.0118, -0.0108)"
+    );
     assert!(m.error > m.floor && m.block_error > m.block_floor);
 }
 
 #[test]
 fn leaving_schlick_at_more_samples() {
-    // At 32 samples the change hides in the noise; at 512 (about 6 s on 2 cores) it stands out
+    // At 32 samples the change is lost in the noise; at 512 (about 6 s on 2 cores) it stands out
     // per pixel and on block means.
     let bug = Bug::LeavingSchlick;
     let s = |seed| RenderSettings::new(100, 50).jittered(512).seed(seed);
@@ -207,8 +264,11 @@ fn leaving_schlick_at_more_samples() {
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
     let (e, n) = (rmse(&bb, g, &f2b, g), rmse(&fb, g, &f2b, g));
     let (error, floor) = (rmse(&b, g, &f2, g), rmse(&f, g, &f2, g));
-    eprintln!(
-        "LeavingSchlick at 512 spp: RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})"
-    );
+    let figures = format!("RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})");
+    eprintln!("LeavingSchlick at 512 spp: {figures}");
     assert!(error > floor && e > n);
+    assert_eq!(
+        figures,
+        "RMSE 0.0140 (noise 0.0080); blocks 0.0017 (noise 0.0007)"
+    );
 }

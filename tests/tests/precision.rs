@@ -126,7 +126,9 @@ fn near_roots32(o: V32, d: V32, c: V32, r: f32) -> (f32, f32) {
 
 /// b² − ac for the f32 inputs, in double-double (their differences and products are exact in it).
 fn exact_discriminant(o: V32, d: V32, c: V32, r: f32) -> Dd {
-    let f: Vec<Dd> = (0..3).map(|i| Dd::from(f64::from(o[i])) - Dd::from(f64::from(c[i]))).collect();
+    let f: Vec<Dd> = (0..3)
+        .map(|i| Dd::from(f64::from(o[i])) - Dd::from(f64::from(c[i])))
+        .collect();
     let dd: Vec<Dd> = d.iter().map(|&x| Dd::from(f64::from(x))).collect();
     let dot = |u: &[Dd], v: &[Dd]| (0..3).fold(Dd::from(0.0), |s, i| s + u[i] * v[i]);
     let rr = Dd::from(f64::from(r)) * Dd::from(f64::from(r));
@@ -164,7 +166,8 @@ fn cover_horizon_rays(rays: u32) -> Vec<(f64, bool, bool)> {
         );
         let p = (h - h.dot(e) * e).normalize();
         let tangent = (f64::from(radius) / to_centre.length()).asin();
-        let delta = 10f64.powf(-10.0 + 7.0 * uniform(&mut rng)) * (uniform(&mut rng) - 0.5).signum();
+        let delta =
+            10f64.powf(-10.0 + 7.0 * uniform(&mut rng)) * (uniform(&mut rng) - 0.5).signum();
         let alpha = tangent + delta;
         let d = alpha.cos() * e + alpha.sin() * p;
         let d32 = [d.x as f32, d.y as f32, d.z as f32];
@@ -189,7 +192,10 @@ fn cover_horizon_rays(rays: u32) -> Vec<(f64, bool, bool)> {
 fn at_the_covers_horizon_neither_discriminant_form_wins_in_f32() {
     let rays = cover_horizon_rays(40_000);
     let widest = |right: fn(&(f64, bool, bool)) -> bool| {
-        rays.iter().filter(|r| !right(r)).map(|r| r.0.abs()).fold(0.0, f64::max)
+        rays.iter()
+            .filter(|r| !right(r))
+            .map(|r| r.0.abs())
+            .fold(0.0, f64::max)
     };
     let count = |right: fn(&(f64, bool, bool)) -> bool| rays.iter().filter(|r| !right(r)).count();
     let (book, distance) = (widest(|r| r.1), widest(|r| r.2));
@@ -203,7 +209,10 @@ fn at_the_covers_horizon_neither_discriminant_form_wins_in_f32() {
     // Both fail, only very near the horizon, and the distance form is no better.
     assert!(count(|r| r.1) > 0 && count(|r| r.2) > 0);
     assert_eq!(format!("{book:.1e} {distance:.1e}"), "8.3e-7 1.1e-6");
-    assert!(distance > book / 2.0, "the distance form helped: {distance:.1e} against {book:.1e}");
+    assert!(
+        distance > book / 2.0,
+        "the distance form helped: {distance:.1e} against {book:.1e}"
+    );
     // A pixel of the 1200 × 800 cover spans about 4.4e-4 rad: some 400 times the widest miss.
     let (_, ny) = ch12_cover::SIZE;
     let camera = ch12_cover::camera(1.5);
@@ -260,5 +269,8 @@ fn on_the_covers_ground_the_q_over_a_root_keeps_its_digits_in_f32() {
     assert!(kept > 100, "{kept} rays");
     assert_eq!(format!("{:.0} {:.0}", book / eps, stable / eps), "31 2");
     assert!(stable < 4.0 * eps, "c/q lost digits: {stable:.1e}");
-    assert!(book > 4.0 * stable, "the book's root held: {book:.1e} against {stable:.1e}");
+    assert!(
+        book > 4.0 * stable,
+        "the book's root held: {book:.1e} against {stable:.1e}"
+    );
 }
