@@ -160,6 +160,11 @@ fn the_cover_is_focused_ten_units_away_not_on_lookat() {
         [at(metal), at(glass), at(lookat), at(brown)],
         ["9.49", "13.34", "13.49", "17.20"]
     );
+    let from_plane = |p| format!("{:.1}", (depth(&camera, p) - focus).abs());
+    assert_eq!(
+        [from_plane(metal), from_plane(glass), from_plane(lookat)],
+        ["0.5", "3.3", "3.5"]
+    );
     // At the book's 1200 × 800 their blur discs have these radii in pixels.
     let px = |p| format!("{:.1}", blur_pixels(&camera, p, ny));
     assert_eq!(
