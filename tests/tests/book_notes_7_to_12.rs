@@ -109,6 +109,15 @@ fn at_90_degrees_the_fov_spheres_touch_top_and_bottom_and_run_off_the_sides() {
     eprintln!("silhouette: top y = {top:.7}, sides x = {left:.4} and {side:.4}");
     assert!((top - 1.0).abs() < 1e-6, "top {top}");
     assert_eq!(format!("{side:.2} {left:.2}"), "2.83 -2.83");
+    // The vertical angle is 90°; across, a 2 : 1 picture sees 2·atan 2.
+    let (left, right) = (
+        camera.get_ray(0.0, 0.5).direction,
+        camera.get_ray(1.0, 0.5).direction,
+    );
+    let across = (left.dot(right) / (left.length() * right.length()))
+        .acos()
+        .to_degrees();
+    assert_eq!(format!("{across:.0}"), "127");
     // So the rays through the middle of the left and right edges of the picture hit spheres.
     for s in [0.0, 1.0] {
         let ray = camera.get_ray(s, 0.5);
