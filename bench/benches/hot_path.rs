@@ -3,17 +3,18 @@
 
 use ch12_cover::scene::{Layout, world};
 use ch12_cover::{Accel, render_cover, render_with};
-use common::bvh::Bvh;
-use common::camera::Camera;
-use common::diffuse::Diffuse;
-use common::hittable::{HitRecord, Hittable};
-use common::material::{Material, Reflectance};
-use common::random::{PixelRng, pixel_rng, random_unit_vector, uniform};
-use common::ray::Ray;
-use common::render::{RenderSettings, Sampler, render};
-use common::sphere::Sphere;
-use common::trace::Tracer;
-use common::vec3::{Color, Vec3};
+use common::accel::bvh::Bvh;
+use common::book::camera::Camera;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::{HitRecord, Hittable};
+use common::book::material::{Material, Reflectance};
+use common::book::random::{PixelRng, pixel_rng, random_unit_vector, uniform};
+use common::book::ray::Ray;
+use common::book::sampling::Sampler;
+use common::book::sphere::Sphere;
+use common::book::trace::Tracer;
+use common::book::vec3::{Color, Vec3};
+use common::plumbing::render::{RenderSettings, render};
 use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
 use weekend_bench::dispatch::{boxed_both, boxed_hittables, boxed_materials, render_cover_plain};
@@ -180,7 +181,7 @@ fn dispatch_cover_60x40_2spp(bencher: Bencher, variant: &str) {
             bencher.bench_local(|| render_cover_plain(&w, &s).stats.rays);
         }
         "enum_bvh_tracer" => {
-            // The cover's own path: `common::trace::Tracer`, with the bug museum's switches.
+            // The cover's own path: `common::book::trace::Tracer`, with the bug museum's switches.
             let w = Bvh::from(list.clone());
             bencher.bench_local(|| render_cover(&w, &s).stats.rays);
         }

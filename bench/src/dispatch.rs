@@ -4,15 +4,17 @@
 //! `scatter` builds the matching enum value and calls the enum's, so both designs do the same
 //! bounce and differ in how they reach it.
 
-use common::diffuse::Diffuse;
-use common::hittable::{HitRecord, Hittable, HittableList};
-use common::material::{Material, Reflectance, Scatter};
-use common::random::PixelRng;
-use common::ray::Ray;
-use common::render::{RenderSettings, Rendered, Sampler, render};
-use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, T_MIN};
-use common::vec3::Color;
+use common::book::acne::T_MIN;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::{HitRecord, Hittable, HittableList};
+use common::book::material::{Material, Reflectance, Scatter};
+use common::book::random::PixelRng;
+use common::book::ray::Ray;
+use common::book::sampling::Sampler;
+use common::book::sphere::Sphere;
+use common::book::trace::MAX_DEPTH;
+use common::book::vec3::Color;
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// A material called through a vtable, as the book's `material*`.
 pub trait DynMaterial: Sync + Send {
@@ -165,7 +167,7 @@ impl Bounce for BoxedMaterial {
     }
 }
 
-/// The book's bounce loop (as `common::trace::ray_color` without the bug museum's switches), for
+/// The book's bounce loop (as `common::book::trace::ray_color` without the bug museum's switches), for
 /// either design, so the benchmark's variants differ in their dispatch and nothing else.
 pub fn ray_color_plain<H, M>(ray: &Ray, world: &H, max_depth: u32, sampler: &mut Sampler) -> Color
 where
@@ -177,7 +179,7 @@ where
     for depth in 0..=max_depth {
         sampler.count_ray();
         let Some(rec) = world.hit(&ray, T_MIN, f64::INFINITY) else {
-            return throughput.mul_elem(common::background::background(&ray));
+            return throughput.mul_elem(common::book::background::background(&ray));
         };
         if depth == max_depth {
             break;
@@ -230,11 +232,11 @@ mod tests {
         );
         assert_eq!(render_cover_plain(&boxed_both(&list), &s).image, reference);
         assert_eq!(
-            render_cover_plain(&common::bvh::Bvh::from(boxed_materials(&list)), &s).image,
+            render_cover_plain(&common::accel::bvh::Bvh::from(boxed_materials(&list)), &s).image,
             reference
         );
         assert_eq!(
-            render_cover_plain(&common::bvh::Bvh::from(list.clone()), &s).image,
+            render_cover_plain(&common::accel::bvh::Bvh::from(list.clone()), &s).image,
             reference
         );
     }

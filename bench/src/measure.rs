@@ -1,6 +1,6 @@
 //! Measurements: error against a reference, fitted slopes, CPU time, and the machine.
 
-use common::image::Image;
+use common::book::image::Image;
 
 /// The root-mean-square difference of two images in linear colour, over every channel.
 ///
@@ -68,7 +68,7 @@ pub fn machine() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use common::vec3::Color;
+    use common::book::vec3::Color;
 
     #[test]
     fn slope_of_a_power_law_is_its_exponent() {

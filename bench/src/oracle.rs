@@ -8,10 +8,10 @@
 //! that is not the search. Both renders run on one thread, so the queries come in one order
 //! (on more, they would interleave differently, and the image check would fail).
 
-use common::hittable::{HitRecord, Hittable, HittableList};
-use common::material::Material;
-use common::ray::Ray;
-use common::sphere::Sphere;
+use common::book::hittable::{HitRecord, Hittable, HittableList};
+use common::book::material::Material;
+use common::book::ray::Ray;
+use common::book::sphere::Sphere;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -134,8 +134,8 @@ mod tests {
     use super::*;
     use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
     use ch12_cover::{Accel, render_cover, render_with};
-    use common::render::RenderSettings;
-    use common::vec3::Vec3;
+    use common::book::vec3::Vec3;
+    use common::plumbing::render::RenderSettings;
 
     #[test]
     fn the_oracle_renders_the_real_image() {

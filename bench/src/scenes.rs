@@ -3,14 +3,14 @@
 
 use ch12_cover::Accel;
 use ch12_cover::scene::{Layout, world_on_grid};
-use common::camera::Camera;
-use common::diffuse::Diffuse;
-use common::hittable::{Hittable, HittableList};
-use common::material::{Material, Reflectance};
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
-use common::vec3::{Color, Point3};
+use common::book::camera::Camera;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::{Hittable, HittableList};
+use common::book::material::{Material, Reflectance};
+use common::book::sphere::Sphere;
+use common::book::trace::{MAX_DEPTH, ray_color};
+use common::book::vec3::{Color, Point3};
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The methods a render uses where the book approximates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,7 +132,7 @@ impl Scene {
             Scene::Cover { .. } => ch12_cover::render_with(world, accel, settings),
             _ => match accel {
                 Accel::List => render_fixed(&world, settings),
-                Accel::Bvh => render_fixed(&common::bvh::Bvh::from(world), settings),
+                Accel::Bvh => render_fixed(&common::accel::bvh::Bvh::from(world), settings),
             },
         }
     }

@@ -1,34 +1,24 @@
-//! The shared library of *Ray Tracing in One Weekend*: each module is what one chapter establishes
-//! and later chapters use.
+//! The shared library of *Ray Tracing in One Weekend*, in folders by concern:
+//!
+//! - [`book`]: the book's core, what the chapters teach, each module naming its chapter;
+//! - [`plumbing`]: the command line, files, signals and the threads that run a render;
+//! - [`shards`]: one image rendered as many and averaged back;
+//! - [`museum`]: the classic mistakes, shown through the interfaces the core offers;
+//! - [`accel`]: the bounding volume hierarchy the cover is rendered with.
+//!
+//! The dependencies run one way: the core imports none of the others.
 
-pub mod aabb;
-pub mod background;
-pub mod bug;
-pub mod bug_flag;
-pub mod bvh;
-pub mod camera;
-pub mod cli;
-pub mod diffuse;
-pub mod drand48;
-pub mod hittable;
-pub mod image;
-pub mod interrupt;
-pub mod material;
-pub mod merge;
-pub mod output;
-pub mod random;
-pub mod ray;
-pub mod render;
-pub mod shard;
-pub mod sphere;
-pub mod trace;
-pub mod vec3;
+pub mod accel;
+pub mod book;
+pub mod museum;
+pub mod plumbing;
+pub mod shards;
 
-pub use bvh::Bvh;
-pub use camera::Camera;
-pub use hittable::{HitRecord, Hittable, HittableList};
-pub use image::Image;
-pub use material::Material;
-pub use ray::Ray;
-pub use sphere::Sphere;
-pub use vec3::{Color, Point3, Vec3};
+pub use accel::bvh::Bvh;
+pub use book::camera::Camera;
+pub use book::hittable::{HitRecord, Hittable, HittableList};
+pub use book::image::Image;
+pub use book::material::Material;
+pub use book::ray::Ray;
+pub use book::sphere::Sphere;
+pub use book::vec3::{Color, Point3, Vec3};

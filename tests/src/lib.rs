@@ -7,8 +7,8 @@ pub mod scenes;
 pub mod scripted;
 pub mod stats;
 
-use common::image::{Gamma, Image};
-use common::render::RenderSettings;
+use common::book::image::{Gamma, Image};
+use common::plumbing::render::RenderSettings;
 use std::fmt::Write;
 
 /// Columns of the thumbnail in a snapshot.

@@ -2,11 +2,11 @@
 //! camera) for the accuracy tests, the render used to compare two versions of one, and the
 //! measures of how far two images differ.
 
-use common::camera::Camera;
-use common::hittable::HittableList;
-use common::image::{Gamma, Image};
-use common::render::{RenderSettings, Rendered, render};
-use common::trace::Tracer;
+use common::book::camera::Camera;
+use common::book::hittable::HittableList;
+use common::book::image::{Gamma, Image};
+use common::book::trace::Tracer;
+use common::plumbing::render::{RenderSettings, Rendered, render};
 use common::{Color, Material, Sphere};
 
 /// A scene: its spheres and its camera.

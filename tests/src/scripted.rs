@@ -3,7 +3,7 @@
 use rand::TryRng;
 use std::convert::Infallible;
 
-/// Yields the 64-bit words whose `common::random::uniform` values are the scripted numbers, in
+/// Yields the 64-bit words whose `common::book::random::uniform` values are the scripted numbers, in
 /// order; panics when the script runs out (a test that draws more than it scripted is wrong).
 #[derive(Clone, Debug)]
 pub struct Scripted {

@@ -3,13 +3,14 @@
 //! fix (`AcneGuard::Offset`: re-project the hit onto the sphere, start the next ray past the
 //! rounding bound along the normal) holds for radii 1e-3…1e3 at distances 1…1e4.
 
-use common::diffuse::Diffuse;
-use common::hittable::Hittable;
-use common::image::Gamma;
-use common::material::refract;
-use common::random::{pixel_rng, random_unit_vector};
-use common::render::RenderSettings;
-use common::trace::{AcneGuard, Tracer};
+use common::book::acne::AcneGuard;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::Hittable;
+use common::book::image::Gamma;
+use common::book::material::refract;
+use common::book::random::{pixel_rng, random_unit_vector};
+use common::book::trace::Tracer;
+use common::plumbing::render::RenderSettings;
 use common::{Ray, Sphere, Vec3};
 use weekend_tests::scenes::{Scene, ch07, ch09, render_scene, rmse};
 

@@ -4,9 +4,9 @@
 
 use ch12_cover::render_cover;
 use ch12_cover::scene::{Layout, world};
-use common::bvh::Bvh;
-use common::hittable::HittableList;
-use common::render::RenderSettings;
+use common::accel::bvh::Bvh;
+use common::book::hittable::HittableList;
+use common::plumbing::render::RenderSettings;
 use std::alloc::{GlobalAlloc, Layout as MemoryLayout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -42,7 +42,7 @@ static COUNTING: Counting = Counting;
 /// Allocations made and rays traced by one render of `world` at `samples` per pixel.
 fn allocations<H>(world: &H, samples: u32, threads: usize) -> (u64, u64)
 where
-    H: common::hittable::Hittable<Material = common::material::Material> + Sync,
+    H: common::book::hittable::Hittable<Material = common::book::material::Material> + Sync,
 {
     let settings = RenderSettings::new(48, 32)
         .jittered(samples)
@@ -56,7 +56,7 @@ where
 /// Panics unless eight times the rays cost (almost) no more allocations.
 fn assert_flat<H>(name: &str, world: &H, threads: usize)
 where
-    H: common::hittable::Hittable<Material = common::material::Material> + Sync,
+    H: common::book::hittable::Hittable<Material = common::book::material::Material> + Sync,
 {
     // A warm-up: each render's pool starts new threads, whose stacks grow once per render.
     let _ = allocations(world, 1, threads);

@@ -4,9 +4,9 @@
 //! test a page cites exists. mdBook itself only logs a missing include, and says nothing about a
 //! stale picture.
 
-use common::diffuse::Diffuse;
-use common::image::Gamma;
-use common::render::{RenderSettings, Rendered};
+use common::book::diffuse::Diffuse;
+use common::book::image::Gamma;
+use common::plumbing::render::{RenderSettings, Rendered};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
 use std::path::{Path, PathBuf};

@@ -1,8 +1,8 @@
 //! What the book's pages say about the 2016 text of chapters 1 to 6, measured: each test is cited
 //! by the page that makes the claim.
 
-use common::camera::Camera;
-use common::vec3::Point3;
+use common::book::camera::Camera;
+use common::book::vec3::Point3;
 
 const NX: u32 = 200;
 const NY: u32 = 100;

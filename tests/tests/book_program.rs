@@ -2,8 +2,8 @@
 //! 32-bit floats (tests/reference/book_ch01_05.cc, compiled here) is the reference, and no
 //! channel may differ by more than 1, the float rounding the book-scenes notes allow.
 
-use common::image::Gamma;
-use common::render::RenderSettings;
+use common::book::image::Gamma;
+use common::plumbing::render::RenderSettings;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;

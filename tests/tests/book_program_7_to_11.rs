@@ -9,15 +9,16 @@
 //! 1e-3 (Šidák's correction). The images are seeded, so the outcome is fixed, not flaky.
 
 use ch12_cover::scene::Layout;
-use common::camera::Camera;
-use common::diffuse::Diffuse;
-use common::hittable::HittableList;
-use common::image::Image;
-use common::material::Material;
-use common::render::{RenderSettings, Sampler, render};
-use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
-use common::vec3::Color;
+use common::book::camera::Camera;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::HittableList;
+use common::book::image::Image;
+use common::book::material::Material;
+use common::book::sampling::Sampler;
+use common::book::sphere::Sphere;
+use common::book::trace::{MAX_DEPTH, Tracer, ray_color};
+use common::book::vec3::Color;
+use common::plumbing::render::{RenderSettings, render};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -309,7 +310,7 @@ fn the_comparison_is_sensitive() {
     // Nor may chapter 9 with the listing's sharp gold sphere instead of the pictures' fuzz 0.3.
     let mut world = ch09_dielectric::world();
     world.objects[2].material = Material::metal(Color::new(0.8, 0.6, 0.2), 0.0);
-    let chapter = ch09_dielectric::render_world(&world, &settings(), None).image;
+    let chapter = ch09_dielectric::render_world(&world, &Tracer::BOOK, &settings()).image;
     let (max, _) = agreement(&ours(&chapter, pinhole(Camera::AXIS_ALIGNED, &world)), "9");
     eprintln!("chapter 9 with a sharp gold sphere: largest |z| {max:.2}");
     assert!(

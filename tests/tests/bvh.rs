@@ -3,8 +3,8 @@
 
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, render_with};
-use common::image::Gamma;
-use common::render::RenderSettings;
+use common::book::image::Gamma;
+use common::plumbing::render::RenderSettings;
 use weekend_tests::ppm_bytes;
 
 /// Renders the cover with both accelerations; panics unless every linear value is the same.
@@ -12,7 +12,7 @@ fn assert_same_image(layout: Layout, grid: i32, settings: &RenderSettings) {
     let list = render_with(world_on_grid(layout, grid), Accel::List, settings);
     let bvh = render_with(world_on_grid(layout, grid), Accel::Bvh, settings);
     // Bit for bit in linear colour, which is stronger than equal bytes after gamma.
-    let bits = |r: &common::render::Rendered| -> Vec<[u64; 3]> {
+    let bits = |r: &common::plumbing::render::Rendered| -> Vec<[u64; 3]> {
         let pixels = r.image.pixels().iter();
         pixels
             .map(|c| [c.x.to_bits(), c.y.to_bits(), c.z.to_bits()])

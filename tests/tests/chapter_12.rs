@@ -2,8 +2,8 @@
 
 use ch12_cover::render_cover;
 use ch12_cover::scene::{Layout, world};
-use common::image::Gamma;
-use common::render::RenderSettings;
+use common::book::image::Gamma;
+use common::plumbing::render::RenderSettings;
 use insta::assert_snapshot;
 use weekend_tests::{ppm_bytes, summary};
 

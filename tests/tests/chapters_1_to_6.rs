@@ -1,7 +1,7 @@
 //! Snapshots of chapters 1 to 6 at the book's settings, and what holds across them.
 
-use common::image::Gamma;
-use common::render::RenderSettings;
+use common::book::image::Gamma;
+use common::plumbing::render::RenderSettings;
 use insta::assert_snapshot;
 use weekend_tests::{ppm_bytes, summary};
 

@@ -1,12 +1,14 @@
 //! Snapshots of chapters 7 to 11 at a reduced size and sample count, and what holds across them:
 //! every material of every scene shows in its snapshot, and threads do not change the bytes.
 
-use common::diffuse::Diffuse;
-use common::hittable::HittableList;
-use common::image::Gamma;
-use common::material::Material;
-use common::render::RenderSettings;
-use common::sphere::Sphere;
+use common::book::camera::ThinLens;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::HittableList;
+use common::book::image::Gamma;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::trace::Tracer;
+use common::plumbing::render::RenderSettings;
 use insta::assert_snapshot;
 use weekend_tests::{ppm_bytes, summary};
 
@@ -146,12 +148,12 @@ fn mutation_settings() -> RenderSettings {
 #[test]
 fn every_material_of_chapters_8_and_9_shows_in_the_snapshot() {
     let s = mutation_settings();
-    let snap = |r: common::render::Rendered| summary(&s, &r.image, Gamma::Two);
+    let snap = |r: common::plumbing::render::Rendered| summary(&s, &r.image, Gamma::Two);
     assert_every_material_shows("ch08", &ch08_metal::world(), |w| {
-        snap(ch08_metal::render_world(w, &s, None))
+        snap(ch08_metal::render_world(w, &Tracer::BOOK, &s))
     });
     assert_every_material_shows("ch09", &ch09_dielectric::world(), |w| {
-        snap(ch09_dielectric::render_world(w, &s, None))
+        snap(ch09_dielectric::render_world(w, &Tracer::BOOK, &s))
     });
 }
 
@@ -159,19 +161,25 @@ fn every_material_of_chapters_8_and_9_shows_in_the_snapshot() {
 fn every_material_of_chapters_10_and_11_shows_in_the_snapshot() {
     use ch10_camera::Scene;
     let s = mutation_settings();
-    let aspect = ch10_camera::aspect(&s);
-    let snap = |r: common::render::Rendered| summary(&s, &r.image, Gamma::Two);
+    let aspect = s.aspect();
+    let snap = |r: common::plumbing::render::Rendered| summary(&s, &r.image, Gamma::Two);
     for scene in [Scene::Fov, Scene::LookAt, Scene::Zoom] {
         let camera = ch10_camera::camera(scene, aspect);
         assert_every_material_shows(
             &format!("ch10 {scene:?}"),
             &ch10_camera::world(scene),
-            |w| snap(ch10_camera::render_world(w, &camera, &s)),
+            |w| snap(ch10_camera::render_view(w, &camera, &s)),
         );
     }
     let camera = ch11_defocus::camera(aspect);
     assert_every_material_shows("ch11", &ch09_dielectric::world(), |w| {
-        snap(ch11_defocus::render_world(w, &camera, &s, None))
+        snap(ch11_defocus::render_lens(
+            w,
+            &camera,
+            &Tracer::BOOK,
+            &ThinLens,
+            &s,
+        ))
     });
 }
 
@@ -189,7 +197,7 @@ fn ch07_paths_stay_far_from_the_bounce_cap() {
     // The cap stands in for the book's unlimited recursion only if no path reaches it.
     let world = ch05_normals::world();
     let camera = common::Camera::AXIS_ALIGNED;
-    let mut rng = common::random::pixel_rng(7, 0);
+    let mut rng = common::book::random::pixel_rng(7, 0);
     let mut longest = 0;
     let mut total = 0u64;
     let n = 200_000;

@@ -1,10 +1,11 @@
-//! The cover's layout, as the book's program lays it out (shared/book-scenes.md, "The cover's
-//! exact layout"): the generator, the order of draws, the sphere count and the named spheres.
+//! The cover's layout, as the book's program lays it out (glibc's `drand48` from state 0, each
+//! value drawn in that program's order and stored as an `f32`; see the book's chapter 12 page):
+//! the generator, the order of draws, the sphere count and the named spheres.
 
 use ch12_cover::scene::{BOOK_GRID, Layout, random_scene, world};
-use common::drand48::Drand48;
-use common::material::Material;
-use common::sphere::Sphere;
+use common::book::drand48::Drand48;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
 use insta::assert_snapshot;
 use std::fmt::Write;
 

@@ -1,8 +1,8 @@
 //! Glass: exact Fresnel numbers, Snell's law, total internal reflection, the reflected fraction
 //! against its probability, and how far Schlick's approximation strays from exact Fresnel.
 
-use common::material::{Reflectance, fresnel, refract, schlick};
-use common::random::pixel_rng;
+use common::book::material::{Reflectance, fresnel, refract, schlick};
+use common::book::random::pixel_rng;
 use common::{HitRecord, Material, Ray, Vec3};
 use weekend_tests::stats::{binomial_p_value, sidak};
 

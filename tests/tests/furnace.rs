@@ -4,12 +4,13 @@
 //! tests in `sampling_chi2.rs` catch the wrong density), and with albedo 1 it hides shadow acne
 //! (a self-hit multiplies by 1; `acne.rs` uses albedo 0.5 for that reason).
 
-use common::bug::Bug;
-use common::camera::Camera;
-use common::diffuse::Diffuse;
-use common::hittable::HittableList;
-use common::render::{RenderSettings, render};
-use common::trace::{AcneGuard, Background, Tracer};
+use common::book::acne::AcneGuard;
+use common::book::camera::Camera;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::HittableList;
+use common::book::trace::{Background, Scattering, Tracer};
+use common::museum::bug::Bug;
+use common::plumbing::render::{RenderSettings, render};
 use common::{Color, Material, Sphere, Vec3};
 use std::sync::Mutex;
 
@@ -23,7 +24,7 @@ fn furnace() -> Tracer {
 }
 
 /// Every path's colour over a 40 × 20 view of the spheres, 16 samples a pixel.
-fn paths(spheres: &[Sphere<Material>], tracer: &Tracer) -> Vec<Color> {
+fn paths<S: Scattering + Sync>(spheres: &[Sphere<Material>], tracer: &Tracer<S>) -> Vec<Color> {
     let world: HittableList<Sphere<Material>> = spheres.iter().copied().collect();
     let camera = Camera::AXIS_ALIGNED;
     let out = Mutex::new(Vec::new());
@@ -104,17 +105,11 @@ fn glass_keeps_its_energy() {
 
 #[test]
 fn the_books_glass_attenuation_bug_fails_the_furnace() {
-    let tracer = Tracer {
-        exhibit: Some(Bug::GlassAttenuation.shown()),
-        ..furnace()
-    };
+    let tracer = furnace().with_scattering(Bug::GlassAttenuation.shown());
     let m = mean(&paths(&one(Material::dielectric(1.5)), &tracer));
     eprintln!("glass (1, 1, 0) furnace mean: {m:?}");
     assert!(m.z < 1.0 - 1e-4, "the blue channel survived");
-    let tracer = Tracer {
-        exhibit: Some(Bug::GlassAttenuation.fixed()),
-        ..furnace()
-    };
+    let tracer = furnace().with_scattering(Bug::GlassAttenuation.fixed());
     assert!(mean(&paths(&one(Material::dielectric(1.5)), &tracer)).z >= 1.0 - 1e-4);
 }
 

@@ -1,8 +1,8 @@
 //! Metal: reflection keeps length and undoes itself, fuzz 0 is the exact mirror, and no
 //! scattered ray the material returns points below the surface.
 
-use common::material::reflect;
-use common::random::{pixel_rng, random_unit_vector, uniform};
+use common::book::material::reflect;
+use common::book::random::{pixel_rng, random_unit_vector, uniform};
 use common::{HitRecord, Material, Ray, Vec3};
 
 #[test]

@@ -4,8 +4,8 @@
 //! (2/π)cos³θ has 4/5 and 2/3, so its bounces lean towards the normal.
 
 use common::Vec3;
-use common::diffuse::Diffuse;
-use common::random::pixel_rng;
+use common::book::diffuse::Diffuse;
+use common::book::random::pixel_rng;
 use weekend_tests::stats::Moments;
 
 const SAMPLES: u64 = 200_000;

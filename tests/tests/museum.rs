@@ -10,11 +10,11 @@
 use clap::ValueEnum;
 use clap::{Args, Command, FromArgMatches};
 use common::Color;
-use common::bug::Bug;
-use common::bug_flag::BugArgs;
-use common::diffuse::Diffuse;
-use common::image::{Gamma, Image};
-use common::render::RenderSettings;
+use common::book::diffuse::Diffuse;
+use common::book::image::{Gamma, Image};
+use common::museum::bug::Bug;
+use common::museum::flag::BugArgs;
+use common::plumbing::render::RenderSettings;
 use insta::assert_snapshot;
 use weekend_tests::scenes::{downsample, mean_color, rmse};
 use weekend_tests::summary;

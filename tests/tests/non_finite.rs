@@ -2,11 +2,11 @@
 //! degenerate case a sampler can meet forced with a scripted generator.
 
 use ch10_camera::Scene;
-use common::diffuse::Diffuse;
-use common::image::{Gamma, to_byte};
-use common::material::{Reflectance, fresnel, refract, schlick};
-use common::random::random_unit_vector;
-use common::render::{RenderSettings, Rendered};
+use common::book::diffuse::Diffuse;
+use common::book::image::{Gamma, to_byte};
+use common::book::material::{Reflectance, fresnel, refract, schlick};
+use common::book::random::random_unit_vector;
+use common::plumbing::render::{RenderSettings, Rendered};
 use common::{HitRecord, Material, Ray, Vec3};
 use weekend_tests::scripted::Scripted;
 
@@ -34,7 +34,7 @@ fn an_in_ball_sample_of_zero_length_is_drawn_again() {
 fn a_cosine_a_hair_above_one_stays_finite() {
     // Find a unit normal n and a direction v along it whose normalised dot with n rounds
     // above 1 (the case a careless acos or √(1 − c²) turns into NaN).
-    let mut rng = common::random::pixel_rng(0xF1, 0);
+    let mut rng = common::book::random::pixel_rng(0xF1, 0);
     let (v, n) = (0..1_000_000)
         .map(|k| {
             let n = random_unit_vector(&mut rng);

@@ -1,11 +1,11 @@
 //! A user's scene that returns NaN and infinity: the samples are counted, left out of the
 //! average, reported in the statistics line, and never reach the file.
 
-use common::cli::Output;
-use common::image::{Gamma, Image};
-use common::random::uniform;
-use common::render::{RenderSettings, render, stats_line};
-use common::vec3::Color;
+use common::book::image::{Gamma, Image};
+use common::book::random::uniform;
+use common::book::vec3::Color;
+use common::plumbing::output::Output;
+use common::plumbing::render::{RenderSettings, render, stats_line};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 #[test]
@@ -45,7 +45,7 @@ fn non_finite_samples_never_reach_the_file() {
     let pfm = dir.path().join("image.pfm");
     Output::reserve(Some(&pfm), "--output")
         .unwrap()
-        .write(&r.image, Gamma::Linear)
+        .write(&r.image, Gamma::Linear, None)
         .unwrap();
     let bytes = std::fs::read(&pfm).unwrap();
     let header = b"PF\n8 4\n-1.0\n";
@@ -72,7 +72,7 @@ fn non_finite_samples_never_reach_the_file() {
     let ppm = dir.path().join("image.ppm");
     Output::reserve(Some(&ppm), "--output")
         .unwrap()
-        .write(&r.image, Gamma::Two)
+        .write(&r.image, Gamma::Two, None)
         .unwrap();
     let text = std::fs::read_to_string(&ppm).unwrap();
     let numbers: Vec<u32> = text

@@ -1,7 +1,7 @@
 //! Ray–sphere precision: the stable roots against exact and double-double references, and the
 //! book's formula shown failing where it fails.
 
-use common::random::{pixel_rng, uniform};
+use common::book::random::{pixel_rng, uniform};
 use common::{Ray, Sphere, Vec3};
 use weekend_tests::dd::near_root;
 

@@ -6,8 +6,8 @@
 //! `cargo test --release -p weekend-tests --test sampling_chi2 -- --ignored`.
 
 use common::Vec3;
-use common::diffuse::Diffuse;
-use common::random::{
+use common::book::diffuse::Diffuse;
+use common::book::random::{
     PixelRng, pixel_rng, random_in_unit_disk, random_in_unit_sphere, random_unit_vector, uniform,
 };
 use std::f64::consts::PI;

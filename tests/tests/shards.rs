@@ -1,7 +1,7 @@
 //! Shards and `merge`, end to end: 4 shards of N samples merge to an image statistically equal
 //! to one render of 4N samples, and the same shards always merge to the same bytes.
 
-use common::image::Image;
+use common::book::image::Image;
 use std::path::Path;
 use std::process::Command;
 use weekend_tests::binary;

@@ -6,9 +6,10 @@
 //! sphere count, list against BVH). References are cached in target/weekend-bench/.
 
 use ch12_cover::Accel;
-use common::image::Image;
-use common::render::{RenderSettings, Sampling};
-use common::vec3::Color;
+use common::book::image::Image;
+use common::book::sampling::Sampling;
+use common::book::vec3::Color;
+use common::plumbing::render::RenderSettings;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::Color as _;
@@ -79,11 +80,11 @@ fn setup(scene: Scene, quick: bool) -> (u32, u32, u32) {
 fn series() -> Vec<Series> {
     let exact = Methods::EXACT;
     let book_diffuse = Methods {
-        diffuse: common::diffuse::Diffuse::InBall,
+        diffuse: common::book::diffuse::Diffuse::InBall,
         ..exact
     };
     let book_glass = Methods {
-        reflectance: common::material::Reflectance::SchlickBook,
+        reflectance: common::book::material::Reflectance::SchlickBook,
         ..exact
     };
     let cover = Scene::Cover { grid: 22 };

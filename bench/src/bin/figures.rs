@@ -12,7 +12,7 @@
 
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, SAMPLES, SIZE, render_cover, render_with};
-use common::render::{RenderSettings, Rendered};
+use common::plumbing::render::{RenderSettings, Rendered};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;

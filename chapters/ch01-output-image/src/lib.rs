@@ -1,8 +1,7 @@
 //! Chapter 1: output an image. Red grows to the right, green grows upwards, blue stays at 0.2,
-//! and the result is written in the plain-text PPM format (see `common::image`).
+//! and the result is written in the plain-text PPM format (see `common::book::image`).
 
-use common::render::{RenderSettings, Rendered, render};
-use common::vec3::Color;
+use common::plumbing::render::{RenderSettings, Rendered, render_corners};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -22,9 +21,6 @@ pub fn gradient(i: f64, j: f64, nx: f64, ny: f64) -> [f64; 3] {
 /// Renders the gradient: `u` and `v` at the pixel corners are exactly `i/nx` and `j/ny`.
 #[must_use]
 pub fn render_gradient(settings: &RenderSettings) -> Rendered {
-    render(settings, |u, v, _| {
-        // gradient(i, j, nx, ny) with i/nx = u and j/ny = v.
-        let [r, g, b] = gradient(u, v, 1.0, 1.0);
-        Color::new(r, g, b)
-    })
+    // gradient(i, j, nx, ny) with i/nx = u and j/ny = v; no rays are traced.
+    render_corners(settings, 0, |u, v| gradient(u, v, 1.0, 1.0))
 }

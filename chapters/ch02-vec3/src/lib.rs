@@ -1,7 +1,7 @@
 //! Chapter 2: the `Vec3` class. The same gradient as chapter 1, now computed as one `Color`.
 
-use common::render::{RenderSettings, Rendered, render};
-use common::vec3::Color;
+use common::book::vec3::Color;
+use common::plumbing::render::{RenderSettings, Rendered, render_corners};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -14,8 +14,8 @@ pub fn gradient(u: f64, v: f64) -> Color {
 }
 // ANCHOR_END: gradient
 
-/// Renders the gradient at the pixel corners.
+/// Renders the gradient at the pixel corners; no rays are traced.
 #[must_use]
 pub fn render_gradient(settings: &RenderSettings) -> Rendered {
-    render(settings, |u, v, _| gradient(u, v))
+    render_corners(settings, 0, gradient)
 }

@@ -1,8 +1,8 @@
 //! Chapter 3's program: `cargo run -p ch03-rays-background > image.ppm`.
 
 use ch03_rays_background::{SIZE, render_sky};
-use common::cli::{self, ImageArgs};
-use common::image::Gamma;
+use common::book::image::Gamma;
+use common::plumbing::cli::{self, ImageArgs};
 use std::process::ExitCode;
 
 /// The sky: a blend from white to blue, seen through the book's fixed camera.
@@ -15,14 +15,10 @@ struct Args {
 
 // ANCHOR: main
 fn main() -> ExitCode {
-    let args: Args = cli::parse();
-    cli::exit(run(&args))
-}
-
-fn run(args: &Args) -> Result<(), cli::Error> {
-    let settings = args.image.settings(SIZE.0, SIZE.1)?;
-    let output = args.image.output()?;
-    let rendered = render_sky(&settings);
-    output.write(&rendered.image, Gamma::Linear)
+    cli::main(|args: &Args| {
+        let job = args.image.open(SIZE)?;
+        let rendered = render_sky(&job.settings);
+        job.write(&rendered.image, Gamma::Linear)
+    })
 }
 // ANCHOR_END: main

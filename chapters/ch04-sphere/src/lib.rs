@@ -1,11 +1,11 @@
 //! Chapter 4: adding a sphere. A ray meets a sphere where a quadratic in `t` has real roots; the
 //! chapter only asks whether it does, and paints those pixels red.
 
-use common::background::background;
-use common::camera::Camera;
-use common::ray::Ray;
-use common::render::{RenderSettings, Rendered, render};
-use common::vec3::{Color, Point3};
+use ch03_rays_background::get_ray;
+use common::book::background::background;
+use common::book::ray::Ray;
+use common::book::vec3::{Color, Point3};
+use common::plumbing::render::{RenderSettings, Rendered, render_corners};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -41,9 +41,5 @@ pub fn color(ray: &Ray) -> Color {
 /// Renders the red sphere, one ray through each pixel corner.
 #[must_use]
 pub fn render_sphere(settings: &RenderSettings) -> Rendered {
-    let camera = Camera::AXIS_ALIGNED;
-    render(settings, |u, v, sampler| {
-        sampler.count_ray();
-        color(&camera.get_ray(u, v))
-    })
+    render_corners(settings, 1, |u, v| color(&get_ray(u, v)))
 }

@@ -1,13 +1,13 @@
 //! Chapter 5: surface normals and multiple objects. The sphere is shaded by its normal, and then
 //! the scene becomes a list of hittable spheres: a small one resting on a huge one.
 
-use common::background::background;
-use common::camera::Camera;
-use common::hittable::{Hittable, HittableList};
-use common::ray::Ray;
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::vec3::{Color, Point3, Vec3};
+use ch03_rays_background::get_ray;
+use common::book::background::background;
+use common::book::hittable::{Hittable, HittableList};
+use common::book::ray::Ray;
+use common::book::sphere::Sphere;
+use common::book::vec3::{Color, Point3, Vec3};
+use common::plumbing::render::{RenderSettings, Rendered, render_corners};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -82,11 +82,9 @@ pub enum Scene {
 /// Renders one of the chapter's images, one ray through each pixel corner.
 #[must_use]
 pub fn render_normals(scene: Scene, settings: &RenderSettings) -> Rendered {
-    let camera = Camera::AXIS_ALIGNED;
     let world = world();
-    render(settings, |u, v, sampler| {
-        sampler.count_ray();
-        let ray = camera.get_ray(u, v);
+    render_corners(settings, 1, |u, v| {
+        let ray = get_ray(u, v);
         match scene {
             Scene::Single => color_single(&ray),
             Scene::World => color(&ray, &world),

@@ -1,8 +1,8 @@
 //! Chapter 5's program: `cargo run -p ch05-normals > image.ppm`.
 
 use ch05_normals::{SIZE, Scene, render_normals};
-use common::cli::{self, ImageArgs};
-use common::image::Gamma;
+use common::book::image::Gamma;
+use common::plumbing::cli::{self, ImageArgs};
 use std::process::ExitCode;
 
 /// Spheres shaded by their surface normals.
@@ -18,14 +18,10 @@ struct Args {
 
 // ANCHOR: main
 fn main() -> ExitCode {
-    let args: Args = cli::parse();
-    cli::exit(run(&args))
-}
-
-fn run(args: &Args) -> Result<(), cli::Error> {
-    let settings = args.image.settings(SIZE.0, SIZE.1)?;
-    let output = args.image.output()?;
-    let rendered = render_normals(args.scene, &settings);
-    output.write(&rendered.image, Gamma::Linear)
+    cli::main(|args: &Args| {
+        let job = args.image.open(SIZE)?;
+        let rendered = render_normals(args.scene, &job.settings);
+        job.write(&rendered.image, Gamma::Linear)
+    })
 }
 // ANCHOR_END: main

@@ -2,8 +2,8 @@
 //! points inside it, so edges blend instead of stepping. The camera gets a name here.
 
 use ch05_normals::{color, world};
-use common::camera::Camera;
-use common::render::{RenderSettings, Rendered, render};
+use common::book::camera::Camera;
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);

@@ -3,16 +3,16 @@
 //! the image is then written with gamma 2.
 
 use ch05_normals::world;
-use common::background::background;
-use common::bug::Exhibit;
-use common::camera::Camera;
-use common::diffuse::Diffuse;
-use common::hittable::Hittable;
-use common::random::Rng;
-use common::ray::Ray;
-use common::render::{RenderSettings, Rendered, render};
-use common::trace::AcneGuard;
-use common::vec3::Color;
+pub use common::book::acne::T_MIN;
+use common::book::background::background;
+use common::book::camera::Camera;
+use common::book::diffuse::Diffuse;
+use common::book::hittable::Hittable;
+use common::book::random::Rng;
+use common::book::ray::Ray;
+use common::book::vec3::Color;
+use common::museum::bug::Exhibit;
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -23,13 +23,6 @@ pub const SAMPLES: u32 = 100;
 /// The fraction of light every bounce keeps: the spheres are a 50% grey.
 pub const REFLECTANCE: f64 = 0.5;
 // ANCHOR_END: reflectance
-
-// ANCHOR: t_min
-/// The nearest hit must be farther than this: a bounced ray starts on the surface, and without
-/// the margin rounding lets it hit that same surface again at t ≈ 0, darkening it in speckles
-/// (shadow acne).
-pub const T_MIN: f64 = 0.001;
-// ANCHOR_END: t_min
 
 /// A safety cap on bounces that the book's unlimited recursion cannot tell apart from no cap.
 ///
@@ -95,11 +88,7 @@ pub fn render_diffuse(
     let camera = Camera::AXIS_ALIGNED;
     let world = world();
     let diffuse = exhibit.map_or(diffuse, |e| e.diffuse(diffuse));
-    let t_min = match exhibit.map(Exhibit::acne_guard) {
-        Some(AcneGuard::TMin(t)) => t,
-        // No exhibit re-projects hits; this chapter keeps the book's margin.
-        Some(AcneGuard::Offset) | None => T_MIN,
-    };
+    let t_min = exhibit.map_or(T_MIN, Exhibit::t_min);
     render(settings, |u, v, sampler| {
         let path = trace_path(
             &camera.get_ray(u, v),

@@ -2,14 +2,14 @@
 //! one scatters it with its albedo, a metal mirrors it, blurred by its fuzz. Paths stop after 50
 //! bounces.
 
-use common::bug::Exhibit;
-use common::camera::Camera;
-use common::hittable::HittableList;
-use common::material::Material;
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::trace::Tracer;
-use common::vec3::{Color, Point3};
+use common::book::camera::Camera;
+use common::book::hittable::HittableList;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::trace::{Scattering, Tracer};
+use common::book::vec3::{Color, Point3};
+use common::museum::bug::{Exhibit, showing};
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -47,17 +47,16 @@ pub fn world() -> HittableList<Sphere<Material>> {
 }
 // ANCHOR_END: world
 
-/// Renders `world` through the book's fixed camera, each path at most
-/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces, with the book's tracer or one side of a
-/// bug-museum `exhibit`.
+/// Renders `world` through the book's fixed camera with `tracer`: the book's
+/// ([`Tracer::BOOK`], each path at most [`MAX_DEPTH`](common::book::trace::MAX_DEPTH) bounces)
+/// or one showing a bug-museum exhibit.
 #[must_use]
-pub fn render_world(
+pub fn render_world<S: Scattering + Sync>(
     world: &HittableList<Sphere<Material>>,
+    tracer: &Tracer<S>,
     settings: &RenderSettings,
-    exhibit: Option<Exhibit>,
 ) -> Rendered {
     let camera = Camera::AXIS_ALIGNED;
-    let tracer = Tracer::showing(exhibit);
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
         tracer.ray_color(&camera.get_ray(u, v), world, sampler)
@@ -69,5 +68,5 @@ pub fn render_world(
 /// one. Write it with `Gamma::Two` (or the exhibit's gamma).
 #[must_use]
 pub fn render_metal(settings: &RenderSettings, exhibit: Option<Exhibit>) -> Rendered {
-    render_world(&world(), settings, exhibit)
+    render_world(&world(), &showing(exhibit), settings)
 }

@@ -2,12 +2,12 @@
 //! where it cannot pass (total internal reflection) and, by Schlick's approximation, sometimes
 //! where it could; a sphere of negative radius inside a glass one makes it a hollow bubble.
 
-use common::bug::Exhibit;
-use common::hittable::HittableList;
-use common::material::Material;
-use common::render::{RenderSettings, Rendered};
-use common::sphere::Sphere;
-use common::vec3::{Color, Point3};
+use common::book::hittable::HittableList;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::vec3::{Color, Point3};
+use common::museum::bug::{Exhibit, showing};
+use common::plumbing::render::{RenderSettings, Rendered};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -60,5 +60,5 @@ pub use ch08_metal::render_world;
 /// one. Write it with `Gamma::Two` (or the exhibit's gamma).
 #[must_use]
 pub fn render_dielectric(settings: &RenderSettings, exhibit: Option<Exhibit>) -> Rendered {
-    render_world(&world(), settings, exhibit)
+    render_world(&world(), &showing(exhibit), settings)
 }

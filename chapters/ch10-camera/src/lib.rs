@@ -1,13 +1,13 @@
 //! Chapter 10: a positionable camera. The field of view and the image's aspect ratio size the
 //! image rectangle; lookfrom, lookat and view-up place and aim it.
 
-use common::camera::Camera;
-use common::hittable::HittableList;
-use common::material::Material;
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::trace::Tracer;
-use common::vec3::{Color, Point3, Vec3};
+use common::book::camera::Camera;
+use common::book::hittable::HittableList;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::trace::Tracer;
+use common::book::vec3::{Color, Point3, Vec3};
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -71,28 +71,24 @@ pub fn camera(scene: Scene, aspect: f64) -> Camera {
 }
 // ANCHOR_END: camera
 
-/// The width/height ratio of the image `settings` describe.
-#[must_use]
-pub fn aspect(settings: &RenderSettings) -> f64 {
-    f64::from(settings.width) / f64::from(settings.height)
-}
-
 /// Renders `world` through the pinhole `camera`, each path at most
-/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces: the book's tracer.
+/// [`MAX_DEPTH`](common::book::trace::MAX_DEPTH) bounces: the book's tracer.
 #[must_use]
-pub fn render_world(
+pub fn render_view(
     world: &HittableList<Sphere<Material>>,
     camera: &Camera,
     settings: &RenderSettings,
 ) -> Rendered {
+    // ANCHOR: sample
     render(settings, |u, v, sampler| {
         Tracer::BOOK.ray_color(&camera.get_ray(u, v), world, sampler)
     })
+    // ANCHOR_END: sample
 }
 
 /// Renders one of the chapter's images with the sampling in `settings`. Write it with
 /// `Gamma::Two`.
 #[must_use]
 pub fn render_camera(scene: Scene, settings: &RenderSettings) -> Rendered {
-    render_world(&world(scene), &camera(scene, aspect(settings)), settings)
+    render_view(&world(scene), &camera(scene, settings.aspect()), settings)
 }

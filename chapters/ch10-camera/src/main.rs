@@ -1,8 +1,8 @@
 //! Chapter 10's program: `cargo run --release -p ch10-camera -- -o image.png`.
 
 use ch10_camera::{SAMPLES, SIZE, Scene, render_camera};
-use common::cli::{self, ImageArgs, SamplingArgs};
-use common::image::Gamma;
+use common::book::image::Gamma;
+use common::plumbing::cli::{self, RenderArgs};
 use std::process::ExitCode;
 
 /// Chapter 9's spheres through a camera that can be placed, aimed and zoomed.
@@ -10,9 +10,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    image: ImageArgs,
-    #[command(flatten)]
-    sampling: SamplingArgs,
+    render: RenderArgs,
     /// Which of the chapter's images to draw.
     #[arg(long, value_enum, default_value_t = Scene::Zoom)]
     scene: Scene,
@@ -20,16 +18,10 @@ struct Args {
 
 // ANCHOR: main
 fn main() -> ExitCode {
-    let args: Args = cli::parse();
-    cli::exit(run(&args))
-}
-
-fn run(args: &Args) -> Result<(), cli::Error> {
-    let settings = args
-        .sampling
-        .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
-    let output = args.image.output()?;
-    let rendered = render_camera(args.scene, &settings);
-    output.write(&rendered.image, Gamma::Two)
+    cli::main(|args: &Args| {
+        let job = args.render.open(SIZE, SAMPLES)?;
+        let rendered = render_camera(args.scene, &job.settings);
+        job.write(&rendered.image, Gamma::Two)
+    })
 }
 // ANCHOR_END: main

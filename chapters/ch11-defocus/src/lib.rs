@@ -1,14 +1,14 @@
 //! Chapter 11: defocus blur. Rays start from random points of a thin lens instead of a pinhole
 //! and meet again on the plane of focus: what lies there is sharp, the rest blurs.
 
-use common::bug::Exhibit;
-use common::camera::Camera;
-use common::hittable::HittableList;
-use common::material::Material;
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::trace::Tracer;
-use common::vec3::{Point3, Vec3};
+use common::book::camera::{Camera, Lens};
+use common::book::hittable::HittableList;
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::trace::{Scattering, Tracer};
+use common::book::vec3::{Point3, Vec3};
+use common::museum::bug::{Exhibit, showing};
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (200, 100);
@@ -29,23 +29,24 @@ pub fn camera(aspect: f64) -> Camera {
 }
 // ANCHOR_END: camera
 
-/// Renders `world` through the lens of `camera`, each path at most
-/// [`MAX_DEPTH`](common::trace::MAX_DEPTH) bounces, with the book's tracer or one side of a
-/// bug-museum `exhibit` (which may also choose where the camera ray starts).
+/// Renders `world` through `camera`, each ray leaving it as `lens` says (the book's
+/// [`ThinLens`](common::book::camera::ThinLens), or a bug-museum exhibit's), and traced by
+/// `tracer`.
 #[must_use]
-pub fn render_world(
+pub fn render_lens<S, L>(
     world: &HittableList<Sphere<Material>>,
     camera: &Camera,
+    tracer: &Tracer<S>,
+    lens: &L,
     settings: &RenderSettings,
-    exhibit: Option<Exhibit>,
-) -> Rendered {
-    let tracer = Tracer::showing(exhibit);
+) -> Rendered
+where
+    S: Scattering + Sync,
+    L: Lens + Sync,
+{
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
-        let ray = match exhibit {
-            Some(e) => e.camera_ray(camera, u, v, &mut sampler.rng),
-            None => camera.get_ray_through_lens(u, v, &mut sampler.rng),
-        };
+        let ray = lens.ray(camera, u, v, &mut sampler.rng);
         tracer.ray_color(&ray, world, sampler)
     })
     // ANCHOR_END: sample
@@ -55,11 +56,12 @@ pub fn render_world(
 /// showing `exhibit` if there is one. Write it with `Gamma::Two` (or the exhibit's gamma).
 #[must_use]
 pub fn render_defocus(settings: &RenderSettings, exhibit: Option<Exhibit>) -> Rendered {
-    let aspect = f64::from(settings.width) / f64::from(settings.height);
-    render_world(
+    let camera = camera(settings.aspect());
+    render_lens(
         &ch09_dielectric::world(),
-        &camera(aspect),
+        &camera,
+        &showing(exhibit),
+        &exhibit,
         settings,
-        exhibit,
     )
 }

@@ -3,14 +3,14 @@
 
 pub mod scene;
 
-use common::bvh::Bvh;
-use common::camera::Camera;
-use common::hittable::{Hittable, HittableList};
-use common::material::Material;
-use common::render::{RenderSettings, Rendered, render};
-use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, ray_color};
-use common::vec3::{Point3, Vec3};
+use common::accel::bvh::Bvh;
+use common::book::camera::Camera;
+use common::book::hittable::{Hittable, HittableList};
+use common::book::material::Material;
+use common::book::sphere::Sphere;
+use common::book::trace::Tracer;
+use common::book::vec3::{Point3, Vec3};
+use common::plumbing::render::{RenderSettings, Rendered, render};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (1200, 800);
@@ -43,7 +43,7 @@ pub fn camera(aspect: f64) -> Camera {
 pub enum Accel {
     /// The book's: test every sphere in turn.
     List,
-    /// A bounding volume hierarchy (`common::bvh`): the same image, found sooner.
+    /// A bounding volume hierarchy (`common::accel::bvh`): the same image, found sooner.
     #[default]
     Bvh,
 }
@@ -67,11 +67,11 @@ pub fn render_cover<H>(world: &H, settings: &RenderSettings) -> Rendered
 where
     H: Hittable<Material = Material> + Sync,
 {
-    let camera = camera(f64::from(settings.width) / f64::from(settings.height));
+    let camera = camera(settings.aspect());
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
         let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
-        ray_color(&ray, world, MAX_DEPTH, sampler)
+        Tracer::BOOK.ray_color(&ray, world, sampler)
     })
     // ANCHOR_END: sample
 }

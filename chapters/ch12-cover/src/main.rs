@@ -2,8 +2,8 @@
 
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, SAMPLES, SIZE, render_with};
-use common::cli::{self, ImageArgs, SamplingArgs};
-use common::image::Gamma;
+use common::book::image::Gamma;
+use common::plumbing::cli::{self, RenderArgs};
 use std::process::ExitCode;
 
 /// The book's cover: a field of random spheres around three large ones.
@@ -11,9 +11,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    image: ImageArgs,
-    #[command(flatten)]
-    sampling: SamplingArgs,
+    render: RenderArgs,
     /// Lay the small spheres out from this seed instead of as the book's program does.
     #[arg(long, value_name = "SEED", value_parser = cli::parse_seed, allow_negative_numbers = true)]
     scene_seed: Option<u64>,
@@ -28,17 +26,12 @@ struct Args {
 
 // ANCHOR: main
 fn main() -> ExitCode {
-    let args: Args = cli::parse();
-    cli::exit(run(&args))
-}
-
-fn run(args: &Args) -> Result<(), cli::Error> {
-    let settings = args
-        .sampling
-        .apply(args.image.settings(SIZE.0, SIZE.1)?, SAMPLES);
-    let output = args.image.output()?;
-    let layout = args.scene_seed.map_or(Layout::Book, Layout::Seeded);
-    let rendered = render_with(world_on_grid(layout, args.grid), args.accel, &settings);
-    output.write(&rendered.image, Gamma::Two)
+    cli::main(|args: &Args| {
+        let job = args.render.open(SIZE, SAMPLES)?;
+        let layout = args.scene_seed.map_or(Layout::Book, Layout::Seeded);
+        let world = world_on_grid(layout, args.grid);
+        let rendered = render_with(world, args.accel, &job.settings);
+        job.write(&rendered.image, Gamma::Two)
+    })
 }
 // ANCHOR_END: main

@@ -1,11 +1,11 @@
 //! The cover's scene: the book's random layout, reproduced sphere for sphere, or another one.
 
-use common::drand48::Drand48;
-use common::hittable::HittableList;
-use common::material::Material;
-use common::random::{pixel_rng, uniform};
-use common::sphere::Sphere;
-use common::vec3::{Color, Point3, Vec3};
+use common::book::drand48::Drand48;
+use common::book::hittable::HittableList;
+use common::book::material::Material;
+use common::book::random::{pixel_rng, uniform};
+use common::book::sphere::Sphere;
+use common::book::vec3::{Color, Point3, Vec3};
 
 /// The book's grid: small spheres in cells a, b = −11 … 10.
 pub const BOOK_GRID: i32 = 22;

@@ -2,8 +2,10 @@
 //!
 //! `cargo run --release -p common --bin merge -- -o image.png shard-*.pfm`
 
-use common::cli::{self, Error, Output};
-use common::merge::{merge, read_input};
+use common::plumbing::cli;
+use common::plumbing::error::Error;
+use common::plumbing::output::Output;
+use common::shards::merge::{merge, read_input};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -20,8 +22,7 @@ struct Args {
 }
 
 fn main() -> ExitCode {
-    let args: Args = cli::parse();
-    cli::exit(run(&args))
+    cli::main(run)
 }
 
 fn run(args: &Args) -> Result<(), Error> {
@@ -33,14 +34,14 @@ fn run(args: &Args) -> Result<(), Error> {
         .collect::<Result<Vec<_>, _>>()
         .map_err(Error::Usage)?;
     let (image, record) = merge(inputs).map_err(Error::Usage)?;
-    let s = &record.sampled;
+    let s = &record.provenance;
     eprintln!(
         "merged {} shards of {}: {}x{}, {} samples per pixel",
         args.shards.len(),
-        record.scene,
+        record.command,
         image.width(),
         image.height(),
         s.samples
     );
-    output.write_scene(&image, record.gamma, &record.scene)
+    output.write(&image, record.gamma, Some(&record))
 }

@@ -1,9 +1,9 @@
 //! Chapter 6: the camera, which turns a point on the image plane into a ray (chapter 3 fixes the
 //! view it starts from, chapter 6 gives it a name, chapter 10 aims it and chapter 11 adds a lens).
 
-use crate::random::{Rng, random_in_unit_disk};
-use crate::ray::Ray;
-use crate::vec3::{Point3, Vec3};
+use crate::book::random::{PixelRng, Rng, random_in_unit_disk};
+use crate::book::ray::Ray;
+use crate::book::vec3::{Point3, Vec3};
 
 /// A camera: rays pass through the image rectangle spanned by `horizontal` and `vertical` from
 /// its `lower_left_corner`, starting at `origin` or, with a lens, at a point of the lens disk.
@@ -116,14 +116,41 @@ impl Camera {
     /// sharp, nearer and farther ones blur.
     #[inline]
     pub fn get_ray_through_lens<R: Rng + ?Sized>(&self, s: f64, t: f64, rng: &mut R) -> Ray {
-        let rd = self.lens_radius * random_in_unit_disk(rng);
-        let offset = self.u * rd.x + self.v * rd.y;
+        let offset = self.lens_offset(rng);
         Ray::new(
             self.origin + offset,
             self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin - offset,
         )
     }
     // ANCHOR_END: get_ray_lens
+
+    // ANCHOR: lens_offset
+    /// A random point of the lens, as an offset from its centre in the plane the camera's `u`
+    /// and `v` span.
+    #[inline]
+    pub fn lens_offset<R: Rng + ?Sized>(&self, rng: &mut R) -> Vec3 {
+        let rd = self.lens_radius * random_in_unit_disk(rng);
+        self.u * rd.x + self.v * rd.y
+    }
+    // ANCHOR_END: lens_offset
+}
+
+/// How a camera ray leaves the camera (chapter 11): the book's is [`ThinLens`]; the bug
+/// museum supplies a mistaken one beside its fix.
+pub trait Lens {
+    /// The ray through the image point (s, t) of `camera`.
+    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray;
+}
+
+/// The book's thin lens: [`Camera::get_ray_through_lens`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ThinLens;
+
+impl Lens for ThinLens {
+    #[inline]
+    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray {
+        camera.get_ray_through_lens(s, t, rng)
+    }
 }
 
 impl Default for Camera {
@@ -162,7 +189,7 @@ mod tests {
         let at = Vec3::new(0.0, 0.0, -1.0);
         let dist = (from - at).length();
         let c = Camera::with_lens(from, at, Vec3::new(0.0, 1.0, 0.0), 20.0, 2.0, 2.0, dist);
-        let mut rng = crate::random::pixel_rng(1, 2);
+        let mut rng = crate::book::random::pixel_rng(1, 2);
         let target = c.lower_left_corner + 0.3 * c.horizontal + 0.6 * c.vertical;
         for _ in 0..100 {
             let r = c.get_ray_through_lens(0.3, 0.6, &mut rng);

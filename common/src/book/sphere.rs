@@ -1,8 +1,8 @@
 //! Chapter 5: the sphere, the one shape of the book.
 
-use crate::hittable::{HitRecord, Hittable};
-use crate::ray::Ray;
-use crate::vec3::Point3;
+use crate::book::hittable::{HitRecord, Hittable};
+use crate::book::ray::Ray;
+use crate::book::vec3::Point3;
 
 /// A sphere of `radius` about `center`, made of `material`.
 ///
@@ -112,7 +112,7 @@ impl<M> Hittable for Sphere<M> {
             rec.p = self.center + radial * (self.radius.abs() / length);
             rec.normal = (rec.p - self.center) / self.radius;
         }
-        let scale = crate::hittable::max_abs(self.center) + self.radius.abs();
+        let scale = self.center.max_abs() + self.radius.abs();
         Some((rec, 64.0 * f64::EPSILON * scale))
     }
 }
@@ -121,7 +121,7 @@ impl<M> Hittable for Sphere<M> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vec3::Vec3;
+    use crate::book::vec3::Vec3;
     use approx::assert_relative_eq;
 
     fn unit_sphere_ahead() -> Sphere {

@@ -1,15 +1,18 @@
-//! Chapters 7 to 11, the bug museum: the classic mistakes of the book and its readers, each
-//! reproducible by name beside its fix, so its effect on the image can be seen and measured.
+//! Beyond the book (chapters 7 to 11's mistakes): the classic mistakes of the book and its
+//! readers, each reproducible by name beside its fix, so its effect on the image can be seen and
+//! measured. An exhibit changes the method only through the core's interfaces: the tracer's
+//! [`Scattering`] rule, a camera-ray function, the acne guard, the diffuse direction, the gamma.
 
-use crate::camera::Camera;
-use crate::diffuse::Diffuse;
-use crate::hittable::HitRecord;
-use crate::image::Gamma;
-use crate::material::{Material, Reflectance, Scatter, refract};
-use crate::random::{Rng, random_in_unit_disk};
-use crate::ray::Ray;
-use crate::trace::{AcneGuard, T_MIN};
-use crate::vec3::Color;
+use crate::book::acne::{AcneGuard, T_MIN};
+use crate::book::camera::{Camera, Lens};
+use crate::book::diffuse::Diffuse;
+use crate::book::hittable::HitRecord;
+use crate::book::image::Gamma;
+use crate::book::material::{Material, Reflectance, Scatter, dielectric_sides, refract};
+use crate::book::random::{PixelRng, Rng};
+use crate::book::ray::Ray;
+use crate::book::trace::{Scattering, Tracer};
+use crate::book::vec3::Color;
 
 /// A mistake on show. Some are the book's own defaults (the chapters follow the book); for
 /// those the fix is the alternative the library offers.
@@ -22,6 +25,9 @@ pub enum Bug {
     /// Chapter 7 (the book's default): N + a point *in* the ball, density (2/π)cos³θ
     /// (fix: N + a point *on* the sphere, Lambert's cos θ/π).
     Cos3Diffuse,
+    /// Chapter 8 (the book's default): a fuzzed reflection that dips below the surface is
+    /// absorbed, darkening rough metal (fix: draw the fuzz again, keeping the energy).
+    FuzzAbsorbed,
     /// Chapter 9's first listing: glass attenuation (1, 1, 0), which kills the blue channel
     /// (fix: (1, 1, 1)).
     GlassAttenuation,
@@ -31,9 +37,6 @@ pub enum Bug {
     /// Chapter 9 (the book's default): Schlick's formula given η·cos θᵢ for rays leaving glass
     /// (fix: the cosine of the outside angle).
     LeavingSchlick,
-    /// Chapter 8 (the book's default): a fuzzed reflection that dips below the surface is
-    /// absorbed, darkening rough metal (fix: draw the fuzz again, keeping the energy).
-    FuzzAbsorbed,
     /// Chapter 11: the defocus ray starts at the camera centre though its direction was aimed
     /// from the lens point (fix: start it at the lens point).
     DefocusFromCentre,
@@ -107,16 +110,22 @@ impl Exhibit {
         }
     }
 
-    /// The shadow-acne strategy.
+    /// The nearest hit a bounced ray may take: 0 for the acne mistake, else the book's.
     #[must_use]
-    pub fn acne_guard(self) -> AcneGuard {
+    pub fn t_min(self) -> f64 {
         match self {
             Exhibit {
                 bug: Bug::Acne,
                 fixed: false,
-            } => AcneGuard::TMin(0.0),
-            _ => AcneGuard::TMin(T_MIN),
+            } => 0.0,
+            _ => T_MIN,
         }
+    }
+
+    /// The shadow-acne strategy: the book's, at [`Exhibit::t_min`].
+    #[must_use]
+    pub fn acne_guard(self) -> AcneGuard {
+        AcneGuard::TMin(self.t_min())
     }
 
     /// The diffuse direction: the exhibit's for the cos³ mistake, else `otherwise`.
@@ -137,15 +146,16 @@ impl Exhibit {
         }
     }
 
-    /// The camera ray through (s, t) from a random point of the lens.
+    /// The camera ray through (s, t) from a random point of the lens, with this exhibit's
+    /// mistake or fix.
     pub fn camera_ray<R: Rng + ?Sized>(self, camera: &Camera, s: f64, t: f64, rng: &mut R) -> Ray {
         if self.bug != Bug::DefocusFromCentre || self.fixed {
             return camera.get_ray_through_lens(s, t, rng);
         }
-        let rd = camera.lens_radius * random_in_unit_disk(rng);
-        let offset = camera.u * rd.x + camera.v * rd.y;
-        let target = camera.lower_left_corner + s * camera.horizontal + t * camera.vertical;
-        Ray::new(camera.origin, target - camera.origin - offset)
+        // Aimed from the lens point, but started at the centre.
+        let offset = camera.lens_offset(rng);
+        let pinhole = camera.get_ray(s, t);
+        Ray::new(pinhole.origin, pinhole.direction - offset)
     }
 
     /// The bounce of `ray` off `material` at `rec`, with this exhibit's mistake or fix.
@@ -190,12 +200,7 @@ impl Exhibit {
                     refractive_index, ..
                 },
             ) if !fixed => {
-                let d_dot_n = ray.direction.dot(rec.normal);
-                let (outward, ratio) = if d_dot_n > 0.0 {
-                    (-rec.normal, refractive_index)
-                } else {
-                    (rec.normal, 1.0 / refractive_index)
-                };
+                let (outward, ratio) = dielectric_sides(ray, rec, refractive_index);
                 // Where it should reflect, the book's first listing reports "absorbed".
                 refract(ray.direction, outward, ratio).map(|direction| Scatter {
                     attenuation: Color::ONE,
@@ -206,6 +211,57 @@ impl Exhibit {
                 (0..FUZZ_TRIES).find_map(|_| material.scatter(ray, rec, rng))
             }
             _ => material.scatter(ray, rec, rng),
+        }
+    }
+}
+
+impl Scattering for Exhibit {
+    #[inline]
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        Exhibit::scatter(*self, rec.material, ray, rec, rng)
+    }
+}
+
+/// No exhibit, or one: a chapter's `--bug`/`--fix` flags give an `Option<Exhibit>`.
+impl Scattering for Option<Exhibit> {
+    #[inline]
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        match self {
+            Some(exhibit) => Scattering::scatter(exhibit, ray, rec, rng),
+            None => rec.material.scatter(ray, rec, rng),
+        }
+    }
+}
+
+/// The book's tracer showing one side of an exhibit (its acne guard and its bounces), or the
+/// book's own choices for `None`.
+#[must_use]
+pub fn showing(exhibit: Option<Exhibit>) -> Tracer<Option<Exhibit>> {
+    let acne = exhibit.map_or(AcneGuard::BOOK, Exhibit::acne_guard);
+    Tracer {
+        acne,
+        ..Tracer::BOOK
+    }
+    .with_scattering(exhibit)
+}
+
+/// The book's thin lens, or an exhibit's mistake or fix of it.
+impl Lens for Option<Exhibit> {
+    #[inline]
+    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray {
+        match self {
+            Some(e) => e.camera_ray(camera, s, t, rng),
+            None => camera.get_ray_through_lens(s, t, rng),
         }
     }
 }

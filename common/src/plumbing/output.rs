@@ -1,13 +1,14 @@
-//! Chapter 1: writing a finished image safely, whole or not at all.
+//! Beyond the book: writing a finished image safely, whole or not at all.
 //!
 //! The path is checked and a temporary file reserved beside it before any work is done; the image
 //! is written there and renamed into place. A failed or interrupted render drops the temporary
 //! file (which deletes it), so it never leaves half an image or clobbers a good one.
 
-use crate::cli::Error;
-use crate::image::{Format, Gamma, Image};
-use crate::interrupt::{self, Interrupt};
-use crate::shard::{Record, record_path};
+use crate::book::image::{Gamma, Image};
+use crate::plumbing::error::Error;
+use crate::plumbing::format::Format;
+use crate::plumbing::interrupt::{self, Interrupt};
+use crate::shards::shard::{Record, record_path};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
@@ -95,15 +96,9 @@ impl Output {
         })
     }
 
-    /// Writes the image; a file appears at its path complete or not at all. A `.pfm` of a
-    /// sampled image gets its [`Record`] beside it, naming the program that rendered it.
-    pub fn write(self, image: &Image, gamma: Gamma) -> Result<(), Error> {
-        let scene = crate::cli::scene();
-        self.write_scene(image, gamma, &scene)
-    }
-
-    /// [`Output::write`], naming `scene` in the record (a merge names its inputs' scene).
-    pub fn write_scene(self, image: &Image, gamma: Gamma, scene: &str) -> Result<(), Error> {
+    /// Writes the image; a file appears at its path complete or not at all. A `.pfm` gets
+    /// `record` beside it, if there is one (a sampled render's, or a merge's).
+    pub fn write(self, image: &Image, gamma: Gamma, record: Option<&Record>) -> Result<(), Error> {
         let Output { target, interrupt } = self;
         let (path, format, mut temp) = match target {
             Target::Stdout => {
@@ -121,13 +116,8 @@ impl Output {
         let failed = |e: io::Error| Error::Failed(format!("writing {}: {e}", path.display()));
         image.write(&mut temp, format, gamma).map_err(failed)?;
         temp.flush().map_err(failed)?;
-        let record = match (format, image.sampled()) {
-            (Format::Pfm, Some(sampled)) => {
-                let record = Record {
-                    scene: scene.to_owned(),
-                    gamma,
-                    sampled: sampled.clone(),
-                };
+        let record = match (format, record) {
+            (Format::Pfm, Some(record)) => {
                 let dir = temp.path().parent().unwrap_or(Path::new("."));
                 let mut t = temp_beside(&record_path(&path), dir).map_err(failed)?;
                 t.write_all(record.to_text().as_bytes()).map_err(failed)?;

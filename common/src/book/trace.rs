@@ -1,20 +1,17 @@
 //! Chapter 8: the path tracer's colour: follow a ray from surface to surface, multiplying in
 //! each material's attenuation, until it escapes to the sky, is absorbed, or runs out of depth.
 
-use crate::background::background;
-use crate::bug::Exhibit;
-use crate::hittable::Hittable;
-use crate::material::Material;
-use crate::ray::Ray;
-use crate::render::Sampler;
-use crate::vec3::Color;
+use crate::book::acne::AcneGuard;
+use crate::book::background::background;
+use crate::book::hittable::{HitRecord, Hittable};
+use crate::book::material::{Material, Scatter};
+use crate::book::random::PixelRng;
+use crate::book::ray::Ray;
+use crate::book::sampling::Sampler;
+use crate::book::vec3::Color;
 
 /// The book's bounce limit from chapter 8: a path still going after this many bounces is black.
 pub const MAX_DEPTH: u32 = 50;
-
-/// The nearest hit must be farther than this, so a scattered ray does not hit its own start
-/// point again through rounding error (shadow acne).
-pub const T_MIN: f64 = 0.001;
 
 /// The colour seen along `ray` in `world`, scattering at most `max_depth` times, with the
 /// book's choices: [`Tracer::BOOK`] at that depth (see [`Tracer::ray_color`] for the loop).
@@ -51,54 +48,72 @@ impl Background {
     }
 }
 
-/// How a scattered ray is kept from hitting the surface it leaves (shadow acne).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum AcneGuard {
-    /// The book's: ignore hits nearer than this `t` (fails when the scene is much smaller or
-    /// larger than the book's, and with t = 0 shows the acne itself).
-    TMin(f64),
-    /// Re-project the hit onto the surface and start the next ray beyond the point's rounding
-    /// bound along the normal, on the side it leaves to, with t_min = 0: holds at any scale.
-    Offset,
+/// The rule that turns a hit into a bounce. The book's is [`ByMaterial`]: each material
+/// scatters as it says; the bug museum supplies others to show a mistake or its fix.
+pub trait Scattering {
+    /// The bounce of `ray` at `rec`, or `None` if the ray is absorbed.
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter>;
+}
+
+/// The book's rule: the material hit decides ([`Material::scatter`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ByMaterial;
+
+impl Scattering for ByMaterial {
+    #[inline]
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        rec.material.scatter(ray, rec, rng)
+    }
 }
 
 /// A configurable path tracer: [`ray_color`] is `Tracer::BOOK` with the book's choices; tests
-/// and the bug museum change one choice at a time.
+/// change one choice at a time, and the bug museum its scattering rule.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Tracer {
+pub struct Tracer<S = ByMaterial> {
     /// Bounces allowed, as in [`ray_color`].
     pub max_depth: u32,
     /// The shadow-acne strategy.
     pub acne: AcneGuard,
     /// What escaping paths see.
     pub background: Background,
-    /// A mistake from the bug museum to reproduce (or its fix), if any.
-    pub exhibit: Option<Exhibit>,
+    /// How a hit becomes a bounce.
+    pub scattering: S,
 }
 
 impl Tracer {
-    /// The book's tracer: 50 bounces, t_min = 0.001, the sky, no exhibit.
+    /// The book's tracer: 50 bounces, t_min = 0.001, the sky, each material's own scattering.
     pub const BOOK: Tracer = Tracer {
         max_depth: MAX_DEPTH,
-        acne: AcneGuard::TMin(T_MIN),
+        acne: AcneGuard::BOOK,
         background: Background::Sky,
-        exhibit: None,
+        scattering: ByMaterial,
     };
+}
 
-    /// The book's tracer showing one side of a bug-museum exhibit (its acne guard and its
-    /// bounces), or [`Tracer::BOOK`] itself for `None`.
+impl<S> Tracer<S> {
+    /// The same tracer with another scattering rule.
     #[must_use]
-    pub fn showing(exhibit: Option<Exhibit>) -> Tracer {
-        match exhibit {
-            Some(e) => Tracer {
-                acne: e.acne_guard(),
-                exhibit: Some(e),
-                ..Tracer::BOOK
-            },
-            None => Tracer::BOOK,
+    pub fn with_scattering<T>(self, scattering: T) -> Tracer<T> {
+        Tracer {
+            max_depth: self.max_depth,
+            acne: self.acne,
+            background: self.background,
+            scattering,
         }
     }
+}
 
+impl<S: Scattering> Tracer<S> {
     // ANCHOR: ray_color
     /// The colour seen along `ray` in `world`: follow it from surface to surface, multiplying in
     /// each material's attenuation, until it escapes, is absorbed, or runs out of bounces.
@@ -116,21 +131,13 @@ impl Tracer {
         let mut throughput = Color::ONE;
         for depth in 0..=self.max_depth {
             sampler.count_ray();
-            let hit = match self.acne {
-                AcneGuard::TMin(t_min) => world.hit(&ray, t_min, f64::INFINITY).map(|r| (r, 0.0)),
-                AcneGuard::Offset => world.hit_bounded(&ray, 0.0, f64::INFINITY),
-            };
-            let Some((rec, bound)) = hit else {
+            let Some((rec, bound)) = self.nearest_hit(&ray, world) else {
                 return throughput.mul_elem(self.background.color(&ray));
             };
             if depth == self.max_depth {
                 break;
             }
-            let scattered = match self.exhibit {
-                Some(exhibit) => exhibit.scatter(rec.material, &ray, &rec, &mut sampler.rng),
-                None => rec.material.scatter(&ray, &rec, &mut sampler.rng),
-            };
-            let Some(scatter) = scattered else {
+            let Some(scatter) = self.scattering.scatter(&ray, &rec, &mut sampler.rng) else {
                 return Color::ZERO;
             };
             throughput = throughput.mul_elem(scatter.attenuation);
@@ -144,4 +151,16 @@ impl Tracer {
         Color::ZERO
     }
     // ANCHOR_END: ray_color
+
+    /// The hit the acne guard allows, with the bound on its point's rounding (0 for t_min).
+    #[inline]
+    fn nearest_hit<'w, H>(&self, ray: &Ray, world: &'w H) -> Option<(HitRecord<'w, Material>, f64)>
+    where
+        H: Hittable<Material = Material> + ?Sized,
+    {
+        match self.acne {
+            AcneGuard::TMin(t_min) => world.hit(ray, t_min, f64::INFINITY).map(|r| (r, 0.0)),
+            AcneGuard::Offset => world.hit_bounded(ray, 0.0, f64::INFINITY),
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! Chapter 5: what a ray can hit, the record of a hit, and a list of hittable things.
 
-use crate::ray::Ray;
-use crate::vec3::{Point3, Vec3};
+use crate::book::ray::Ray;
+use crate::book::vec3::{Point3, Vec3};
 
 // ANCHOR: hit_record
 /// Where and how a ray met a surface.
@@ -28,11 +28,12 @@ pub trait Hittable {
 
     /// The nearest hit with `t_min < t < t_max`, if any.
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, Self::Material>>;
+    // ANCHOR_END: hittable
 
-    /// The nearest hit as [`Hittable::hit`] finds it, with a bound on how far rounding may have
-    /// put its point off the true surface: a ray leaving the point offset along the normal by
-    /// more than the bound cannot hit the same surface again by error (the cure for shadow acne
-    /// at any scale; see `trace::AcneGuard::Offset`).
+    /// Beyond the book: the nearest hit as [`Hittable::hit`] finds it, with a bound on how far
+    /// rounding may have put its point off the true surface. A ray leaving the point offset
+    /// along the normal by more than the bound cannot hit the same surface again by error: the
+    /// cure for chapter 7's shadow acne at any scale (`acne::AcneGuard::Offset`).
     ///
     /// The default bounds the rounding of p = o + t·d; shapes that can do better (a sphere
     /// re-projects its point onto itself) override it.
@@ -43,18 +44,12 @@ pub trait Hittable {
         t_max: f64,
     ) -> Option<(HitRecord<'_, Self::Material>, f64)> {
         let rec = self.hit(ray, t_min, t_max)?;
-        let scale = max_abs(ray.origin) + max_abs(rec.t * ray.direction);
+        let scale = ray.origin.max_abs() + (rec.t * ray.direction).max_abs();
         Some((rec, 64.0 * f64::EPSILON * scale))
     }
+    // ANCHOR: hittable_end
 }
-
-/// The largest coordinate of `v` in absolute value: the scale of its rounding error.
-#[inline]
-#[must_use]
-pub fn max_abs(v: Vec3) -> f64 {
-    v.x.abs().max(v.y.abs()).max(v.z.abs())
-}
-// ANCHOR_END: hittable
+// ANCHOR_END: hittable_end
 
 /// A scene as a plain list: every ray is tested against every object, and the nearest hit wins.
 #[derive(Clone, Debug, Default)]
@@ -91,17 +86,13 @@ impl<H: Hittable> Hittable for HittableList<H> {
     type Material = H::Material;
 
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, H::Material>> {
-        let mut closest = None;
-        let mut closest_so_far = t_max;
-        for object in &self.objects {
-            // Shrinking t_max keeps only hits nearer than the best so far.
-            if let Some(rec) = object.hit(ray, t_min, closest_so_far) {
-                closest_so_far = rec.t;
-                closest = Some(rec);
-            }
-        }
-        closest
+        self.nearest(t_max, |object, closest_so_far| {
+            let rec = object.hit(ray, t_min, closest_so_far)?;
+            let t = rec.t;
+            Some((rec, t))
+        })
     }
+    // ANCHOR_END: list_hit
 
     fn hit_bounded(
         &self,
@@ -109,18 +100,38 @@ impl<H: Hittable> Hittable for HittableList<H> {
         t_min: f64,
         t_max: f64,
     ) -> Option<(HitRecord<'_, H::Material>, f64)> {
+        self.nearest(t_max, |object, closest_so_far| {
+            let found = object.hit_bounded(ray, t_min, closest_so_far)?;
+            let t = found.0.t;
+            Some((found, t))
+        })
+    }
+    // ANCHOR: list_hit_end
+}
+// ANCHOR_END: list_hit_end
+
+// ANCHOR: nearest
+impl<H> HittableList<H> {
+    /// The nearest of the objects' hits: `hit(object, closest_so_far)` finds an object's hit
+    /// and its `t`, and asking only for hits nearer than the best so far keeps the nearest.
+    #[inline]
+    fn nearest<'a, T>(
+        &'a self,
+        t_max: f64,
+        mut hit: impl FnMut(&'a H, f64) -> Option<(T, f64)>,
+    ) -> Option<T> {
         let mut closest = None;
         let mut closest_so_far = t_max;
         for object in &self.objects {
-            if let Some((rec, bound)) = object.hit_bounded(ray, t_min, closest_so_far) {
-                closest_so_far = rec.t;
-                closest = Some((rec, bound));
+            if let Some((found, t)) = hit(object, closest_so_far) {
+                closest_so_far = t;
+                closest = Some(found);
             }
         }
         closest
     }
 }
-// ANCHOR_END: list_hit
+// ANCHOR_END: nearest
 
 impl<H: Hittable + ?Sized> Hittable for Box<H> {
     type Material = H::Material;

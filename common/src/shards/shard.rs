@@ -10,12 +10,22 @@
 //! the floats, or the whole rest of the file, so extra header lines or a trailer break some of
 //! them. A separate file breaks none, and a shard without its record is refused, never guessed.
 
-use crate::image::Gamma;
+use crate::book::image::Gamma;
+use crate::book::random::splitmix64;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// The most shards one image may be split into.
 pub const MAX_SHARDS: u32 = 1 << 16;
+
+/// The seed of shard `index`'s random stream: distinct for every shard of one seed (each step
+/// is a bijection), and unrelated to the plain seed's stream, so shards add new samples.
+#[must_use]
+pub const fn shard_seed(seed: u64, index: u32) -> u64 {
+    // The tag keeps shard 0 of seed s away from the stream of an unsharded render of seed s.
+    const TAG: u64 = 0x7368_6172_6400_0000; // "shard" in ASCII
+    splitmix64(seed ^ splitmix64(TAG | index as u64))
+}
 
 /// Shard `index` of `count`: which copy of the render this is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -52,9 +62,9 @@ impl fmt::Display for Shard {
     }
 }
 
-/// How an image's pixels were sampled: what a merge needs to weigh it against others.
+/// How an image's pixels were provenance: what a merge needs to weigh it against others.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Sampled {
+pub struct Provenance {
     /// Samples per pixel (the sum, for a merge).
     pub samples: u64,
     /// The `--seed` it was rendered with (none for a merge of several).
@@ -69,12 +79,13 @@ pub struct Sampled {
 /// The record kept beside a `.pfm` image.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Record {
-    /// What was rendered: the program, its version and every flag that changes the picture.
-    pub scene: String,
+    /// What was rendered: the program, its version and every flag that changes the picture
+    /// (kept under the key `scene:` in the text, as records already written have it).
+    pub command: String,
     /// The gamma the program applies to 8-bit output, so a merge writes PNG and PPM alike.
     pub gamma: Gamma,
-    /// The sampling.
-    pub sampled: Sampled,
+    /// How its pixels were sampled.
+    pub provenance: Provenance,
 }
 
 /// The first line of every record, naming its format and version.
@@ -92,14 +103,14 @@ impl Record {
     /// The record as text: a first line naming the format, then `key: value` lines.
     #[must_use]
     pub fn to_text(&self) -> String {
-        let s = &self.sampled;
+        let s = &self.provenance;
         let gamma = match self.gamma {
             Gamma::Linear => "linear",
             Gamma::Two => "2",
         };
         let mut out = format!(
             "{MAGIC}\nscene: {}\ngamma: {gamma}\nsamples: {}\n",
-            self.scene, s.samples
+            self.command, s.samples
         );
         if let Some(seed) = s.seed {
             out += &format!("seed: {seed}\n");
@@ -120,7 +131,7 @@ impl Record {
                 "not a sample record (its first line is not '{MAGIC}')"
             ));
         }
-        let (mut scene, mut gamma, mut samples) = (None, None, None);
+        let (mut command, mut gamma, mut samples) = (None, None, None);
         let (mut seed, mut shard, mut streams) = (None, None, None);
         for line in lines.filter(|l| !l.trim().is_empty()) {
             let (key, value) = line
@@ -128,7 +139,7 @@ impl Record {
                 .ok_or_else(|| format!("line '{line}' is not 'key: value'"))?;
             let bad = |what: &str| format!("{key} '{value}' is not {what}");
             match key {
-                "scene" => scene = Some(value.to_owned()),
+                "scene" => command = Some(value.to_owned()),
                 "gamma" => {
                     gamma = Some(match value {
                         "linear" => Gamma::Linear,
@@ -161,9 +172,9 @@ impl Record {
         }
         let missing = |key: &str| format!("no '{key}' line");
         Ok(Record {
-            scene: scene.ok_or_else(|| missing("scene"))?,
+            command: command.ok_or_else(|| missing("scene"))?,
             gamma: gamma.ok_or_else(|| missing("gamma"))?,
-            sampled: Sampled {
+            provenance: Provenance {
                 samples: samples.ok_or_else(|| missing("samples"))?,
                 seed,
                 shard,
@@ -178,6 +189,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn shard_streams_differ_from_each_other_and_the_seed() {
+        let seeds: Vec<u64> = (0..64).map(|k| shard_seed(9, k)).collect();
+        for (a, x) in seeds.iter().enumerate() {
+            assert_ne!(*x, 9);
+            assert!(seeds[a + 1..].iter().all(|y| y != x));
+        }
+        assert_eq!(shard_seed(9, 3), shard_seed(9, 3));
+        assert_ne!(shard_seed(9, 3), shard_seed(10, 3));
+    }
+
+    #[test]
     fn shards_parse_only_below_their_count() {
         assert_eq!(Shard::parse("3/4"), Ok(Shard { index: 3, count: 4 }));
         assert_eq!(Shard::parse("0/1").unwrap().to_string(), "0/1");
@@ -189,9 +211,9 @@ mod tests {
     #[test]
     fn records_round_trip_through_text() {
         let record = Record {
-            scene: "ch06-antialiasing 0.1.0 --scene world".into(),
+            command: "ch06-antialiasing 0.1.0 --scene world".into(),
             gamma: Gamma::Two,
-            sampled: Sampled {
+            provenance: Provenance {
                 samples: 400,
                 seed: Some(u64::MAX),
                 shard: Some(Shard { index: 2, count: 8 }),
@@ -201,10 +223,10 @@ mod tests {
         let text = record.to_text();
         assert_eq!(Record::parse(&text), Ok(record.clone()));
         let merged = Record {
-            sampled: Sampled {
+            provenance: Provenance {
                 seed: None,
                 shard: None,
-                ..record.sampled
+                ..record.provenance
             },
             ..record
         };

@@ -4,9 +4,9 @@
 //! a scene and a gamma, and no two share a random stream; anything else is refused, since its
 //! average would be a picture of nothing in particular.
 
-use crate::image::Image;
-use crate::shard::{Record, Sampled, record_path};
-use crate::vec3::Color;
+use crate::book::image::Image;
+use crate::book::vec3::Color;
+use crate::shards::shard::{Provenance, Record, record_path};
 use std::path::{Path, PathBuf};
 
 /// One shard, read and checked.
@@ -62,7 +62,7 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
                 "shard {b} is {iw}x{ih} but {a} is {w}x{h}; shards of one image have one size"
             ));
         }
-        let (s, t) = (&first.record.scene, &input.record.scene);
+        let (s, t) = (&first.record.command, &input.record.command);
         if s != t {
             return Err(format!(
                 "shard {b} renders '{t}' but {a} renders '{s}'; shards of one image have one scene"
@@ -74,12 +74,17 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
     }
     let base = first.record.clone();
     // Sorted, the sum runs in one order however the shell listed the files: repeatable bits.
-    inputs.sort_by(|a, b| a.record.sampled.streams.cmp(&b.record.sampled.streams));
+    inputs.sort_by(|a, b| {
+        a.record
+            .provenance
+            .streams
+            .cmp(&b.record.provenance.streams)
+    });
     let mut streams: Vec<(u64, &Path)> = inputs
         .iter()
         .flat_map(|i| {
             i.record
-                .sampled
+                .provenance
                 .streams
                 .iter()
                 .map(|&s| (s, i.path.as_path()))
@@ -94,17 +99,17 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
             pair[1].1.display()
         ));
     }
-    let total: u64 = inputs.iter().map(|i| i.record.sampled.samples).sum();
+    let total: u64 = inputs.iter().map(|i| i.record.provenance.samples).sum();
     let mut sum = vec![Color::ZERO; w as usize * h as usize];
     for input in &inputs {
-        let weight = input.record.sampled.samples as f64;
+        let weight = input.record.provenance.samples as f64;
         for (s, p) in sum.iter_mut().zip(input.image.pixels()) {
             *s += weight * *p;
         }
     }
     let pixels = sum.into_iter().map(|s| s / total as f64).collect();
-    let seeds: Vec<Option<u64>> = inputs.iter().map(|i| i.record.sampled.seed).collect();
-    let sampled = Sampled {
+    let seeds: Vec<Option<u64>> = inputs.iter().map(|i| i.record.provenance.seed).collect();
+    let provenance = Provenance {
         samples: total,
         // One seed split into shards is still that seed; a mixture of seeds has none.
         seed: seeds
@@ -115,27 +120,24 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
         shard: None,
         streams: streams.iter().map(|s| s.0).collect(),
     };
-    let record = Record {
-        sampled: sampled.clone(),
-        ..base
-    };
-    let image = Image::from_pixels(w, h, pixels).with_sampled(Some(sampled));
+    let record = Record { provenance, ..base };
+    let image = Image::from_pixels(w, h, pixels);
     Ok((image, record))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::image::Gamma;
+    use crate::book::image::Gamma;
 
     fn input(name: &str, value: f64, samples: u64, stream: u64, size: u32) -> Input {
         Input {
             path: name.into(),
             image: Image::from_pixels(size, 1, vec![Color::splat(value); size as usize]),
             record: Record {
-                scene: "test 1".into(),
+                command: "test 1".into(),
                 gamma: Gamma::Linear,
-                sampled: Sampled {
+                provenance: Provenance {
                     samples,
                     seed: Some(1),
                     shard: None,
@@ -150,9 +152,9 @@ mod tests {
         let (image, record) =
             merge(vec![input("a", 1.0, 1, 10, 2), input("b", 4.0, 3, 20, 2)]).unwrap();
         assert_eq!(image.get(1, 0), Color::splat(3.25));
-        assert_eq!(record.sampled.samples, 4);
-        assert_eq!(record.sampled.streams, vec![10, 20]);
-        assert_eq!(record.sampled.seed, Some(1));
+        assert_eq!(record.provenance.samples, 4);
+        assert_eq!(record.provenance.streams, vec![10, 20]);
+        assert_eq!(record.provenance.seed, Some(1));
         // One shard merges to itself.
         let (alone, _) = merge(vec![input("a", 0.3, 7, 10, 2)]).unwrap();
         assert_eq!(alone.pixels(), input("a", 0.3, 7, 10, 2).image.pixels());
@@ -167,7 +169,7 @@ mod tests {
         let twice = err(vec![input("a", 1.0, 1, 10, 2), input("b", 1.0, 1, 10, 2)]);
         assert!(twice.contains("same samples"), "{twice}");
         let mut other = input("b", 1.0, 1, 20, 2);
-        other.record.scene = "test 2".into();
+        other.record.command = "test 2".into();
         let scene = err(vec![input("a", 1.0, 1, 10, 2), other]);
         assert!(scene.contains("one scene"), "{scene}");
     }

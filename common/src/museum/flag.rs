@@ -1,11 +1,11 @@
-//! Chapters 7 to 11: the `--bug NAME` and `--fix NAME` flags, which show a mistake of the bug
-//! museum (or its correction) in the chapter that teaches it.
+//! Beyond the book (chapters 7 to 11's mistakes): the `--bug NAME` and `--fix NAME` flags,
+//! which show a mistake of the bug museum (or its correction) in the chapter that teaches it.
 //!
 //! `BugArgs<7>` accepts only chapter 7's mistakes: any other name is refused in one line that
 //! names the flag, the value and the names allowed, with exit status 2 (through `cli::parse`).
 
-use crate::bug::{Bug, Exhibit};
-use crate::image::Gamma;
+use crate::book::image::Gamma;
+use crate::museum::bug::{Bug, Exhibit};
 use clap::builder::PossibleValue;
 use clap::{Arg, ArgMatches, Args, Command, FromArgMatches, ValueEnum};
 

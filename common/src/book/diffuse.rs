@@ -1,7 +1,7 @@
 //! Chapter 7: the direction a diffuse surface scatters a ray in.
 
-use crate::random::{Rng, random_in_unit_sphere, random_unit_vector};
-use crate::vec3::Vec3;
+use crate::book::random::{Rng, random_in_unit_sphere, random_unit_vector};
+use crate::book::vec3::Vec3;
 
 // ANCHOR: diffuse
 /// How a diffuse bounce picks its direction about the unit normal N.

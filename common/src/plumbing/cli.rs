@@ -1,17 +1,19 @@
-//! Chapter 1: the command line every chapter shares.
+//! Beyond the book: the command line every chapter shares.
 //!
 //! A user's mistake is one line on stderr naming the flag, the value and what is allowed, and
 //! exit status 2, before any work is done. SIGINT or SIGTERM stop a render cleanly (status 130
 //! or 143); see `interrupt` and `output`.
 
-use crate::interrupt::{self, signal_name};
-pub use crate::output::Output;
-use crate::render::{RenderSettings, Sampling};
-use crate::shard::Shard;
+use crate::book::image::{Gamma, Image};
+use crate::book::sampling::Sampling;
+use crate::plumbing::error::Error;
+use crate::plumbing::interrupt;
+use crate::plumbing::output::Output;
+use crate::plumbing::render::RenderSettings;
+use crate::shards::shard::{Record, Shard};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{ArgAction, ArgMatches, Parser};
 use std::ffi::OsString;
-use std::fmt;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::OnceLock;
@@ -42,7 +44,7 @@ pub struct ImageArgs {
 
 /// The flags of chapters that sample: how many samples, and the seed of their noise.
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct SamplingArgs {
+pub struct NoiseArgs {
     /// Samples per pixel [default: the chapter's].
     #[arg(short, long, value_parser = parse_samples, allow_negative_numbers = true)]
     pub samples: Option<u32>,
@@ -78,69 +80,36 @@ pub fn parse_seed(s: &str) -> Result<u64, String> {
     parse_bounded(s, 0, u64::MAX)
 }
 
-/// Why a chapter could not do what it was asked.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Error {
-    /// The user asked for something not allowed: exit status 2.
-    Usage(String),
-    /// The work itself failed (a write error, say): exit status 1.
-    Failed(String),
-    /// A signal stopped the work, and `what` says what was left undone: exit status 128 + signal.
-    Interrupted {
-        /// The signal's number.
-        signal: i32,
-        /// What was not written, in a few words.
-        what: String,
-    },
-}
-
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::Usage(m) | Error::Failed(m) => write!(f, "error: {m}"),
-            Error::Interrupted { signal, what } => {
-                write!(f, "interrupted by {}: {what}", signal_name(*signal))
-            }
-        }
-    }
-}
-
-impl std::error::Error for Error {}
-
-/// Flags that do not change the picture, or that a merge checks itself: left out of the scene.
-const NOT_SCENE: [&str; 7] = [
+/// Flags that do not change the picture, or that a merge checks itself: left out of the command.
+const NOT_PICTURE: [&str; 7] = [
     "output", "width", "height", "threads", "samples", "seed", "shard",
 ];
 
-static SCENE: OnceLock<String> = OnceLock::new();
+static COMMAND: OnceLock<String> = OnceLock::new();
 
 /// What this process renders, as recorded beside its shards: the program, its version and the
 /// flags that change the picture (`ch05-normals 0.1.0 --scene world`). Set by [`parse`].
 #[must_use]
-pub fn scene() -> String {
-    SCENE.get().cloned().unwrap_or_else(|| "unnamed".into())
+pub fn command() -> String {
+    COMMAND.get().cloned().unwrap_or_else(|| "unnamed".into())
 }
 
 /// Parses the command line into `A`; on a mistake prints one line and exits with status 2.
 ///
-/// It also makes SIGINT and SIGTERM stop the render cleanly, and records the [`scene`].
+/// It also makes SIGINT and SIGTERM stop the render cleanly, and records the [`command`].
 #[must_use]
 pub fn parse<A: Parser>() -> A {
     interrupt::install();
-    let (args, scene) = parse_or_exit(std::env::args_os());
-    let _ = SCENE.set(scene);
+    let (args, command) = parse_or_exit(std::env::args_os());
+    let _ = COMMAND.set(command);
     args
 }
 
-/// [`parse`] over given arguments (the first is the program's name), without the signals.
-#[must_use]
-pub fn parse_from<A, I, T>(args: I) -> A
-where
-    A: Parser,
-    I: IntoIterator<Item = T>,
-    T: Into<OsString> + Clone,
-{
-    parse_or_exit(args).0
+/// A program's `main`: parses the command line into `A` (see [`parse`]), runs `run` on it and
+/// turns the result into the exit status (see [`exit`]).
+pub fn main<A: Parser>(run: impl FnOnce(&A) -> Result<(), Error>) -> ExitCode {
+    let args: A = parse();
+    exit(run(&args))
 }
 
 fn parse_or_exit<A, I, T>(args: I) -> (A, String)
@@ -158,7 +127,7 @@ where
     }
 }
 
-/// Parses arguments into `A` and its [`scene`], or the one error line to print.
+/// Parses arguments into `A` and its [`command`], or the one error line to print.
 /// `--help` and `--version` print and exit 0 here.
 pub fn try_parse_from<A, I, T>(args: I) -> Result<(A, String), String>
 where
@@ -169,8 +138,8 @@ where
     let mut cmd = A::command();
     let parsed = cmd.try_get_matches_from_mut(args).and_then(|m| {
         // Read before `from_arg_matches` takes the values out.
-        let checked = check_conflicts(&m).map(|()| scene_of(&cmd, &m));
-        A::from_arg_matches(&m).map(|a| checked.map(|scene| (a, scene)))
+        let checked = check_conflicts(&m).map(|()| command_of(&cmd, &m));
+        A::from_arg_matches(&m).map(|a| checked.map(|command| (a, command)))
     });
     match parsed {
         Ok(checked) => checked,
@@ -231,25 +200,25 @@ fn check_conflicts(m: &ArgMatches) -> Result<(), String> {
 }
 
 /// The program, its version and each flag that changes the picture, with its value.
-fn scene_of(cmd: &clap::Command, m: &ArgMatches) -> String {
-    let mut scene = cmd.get_name().to_owned();
+fn command_of(cmd: &clap::Command, m: &ArgMatches) -> String {
+    let mut command = cmd.get_name().to_owned();
     if let Some(version) = cmd.get_version() {
-        scene += &format!(" {version}");
+        command += &format!(" {version}");
     }
     for arg in cmd.get_arguments() {
         let id = arg.get_id().as_str();
         let counts = matches!(arg.get_action(), ArgAction::Set | ArgAction::Append)
             || matches!(arg.get_action(), ArgAction::SetTrue | ArgAction::SetFalse);
-        if NOT_SCENE.contains(&id) || !counts {
+        if NOT_PICTURE.contains(&id) || !counts {
             continue;
         }
         if let Ok(Some(raw)) = m.try_get_raw(id) {
             let values: Vec<String> = raw.map(|v| v.to_string_lossy().into_owned()).collect();
             let name = arg.get_long().unwrap_or(id);
-            scene += &format!(" --{name} {}", values.join(","));
+            command += &format!(" --{name} {}", values.join(","));
         }
     }
-    scene
+    command
 }
 
 /// Turns a chapter's result into its exit status, printing the error line if there is one.
@@ -268,9 +237,50 @@ pub fn exit(result: Result<(), Error>) -> ExitCode {
     }
 }
 
+/// The flags of chapters that sample: the image's, and the noise's.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct RenderArgs {
+    /// Where the image goes, its size, and the threads.
+    #[command(flatten)]
+    pub image: ImageArgs,
+    /// The samples, the seed and the shard.
+    #[command(flatten)]
+    pub noise: NoiseArgs,
+}
+
+/// A render the flags asked for: its settings, and where its image goes (checked and reserved
+/// before any work is done).
+#[derive(Debug)]
+pub struct Job {
+    /// What to render.
+    pub settings: RenderSettings,
+    output: Output,
+}
+
+impl Job {
+    /// Writes the image with `gamma`; a `.pfm` of a sampled render gets its [`Record`] beside it,
+    /// naming this program and the flags that changed its picture.
+    pub fn write(self, image: &Image, gamma: Gamma) -> Result<(), Error> {
+        let record = self.settings.provenance().map(|provenance| Record {
+            command: command(),
+            gamma,
+            provenance,
+        });
+        self.output.write(image, gamma, record.as_ref())
+    }
+}
+
 impl ImageArgs {
+    /// The job these flags ask for, with the chapter's `size` (width, height) unless a flag says
+    /// otherwise: one sample at each pixel corner, as chapters 1 to 5 take.
+    pub fn open(&self, size: (u32, u32)) -> Result<Job, Error> {
+        let settings = self.settings(size.0, size.1)?;
+        let output = Output::reserve(self.output.as_deref(), "--output")?;
+        Ok(Job { settings, output })
+    }
+
     /// The render settings at the given size, or the chapter's own when no flag says otherwise.
-    pub fn settings(&self, width: u32, height: u32) -> Result<RenderSettings, Error> {
+    fn settings(&self, width: u32, height: u32) -> Result<RenderSettings, Error> {
         let (w, h) = (self.width.unwrap_or(width), self.height.unwrap_or(height));
         let pixels = u64::from(w) * u64::from(h);
         if pixels > MAX_PIXELS {
@@ -284,28 +294,19 @@ impl ImageArgs {
         settings.interrupt = interrupt::installed();
         Ok(settings)
     }
-
-    /// Checks the output path before any work is done, and reserves a temporary file beside it.
-    pub fn output(&self) -> Result<Output, Error> {
-        Output::reserve(self.output.as_deref(), "--output")
-    }
 }
 
-impl SamplingArgs {
-    /// Jittered sampling with the flag's sample count, or the chapter's own.
-    #[must_use]
-    pub fn sampling(&self, samples: u32) -> Sampling {
-        Sampling::Jittered {
-            samples: self.samples.unwrap_or(samples),
-        }
-    }
-
-    /// `settings` with this sampling and seed.
-    #[must_use]
-    pub fn apply(&self, mut settings: RenderSettings, samples: u32) -> RenderSettings {
-        settings.sampling = self.sampling(samples);
-        settings.seed = self.seed;
-        settings.shard = self.shard;
-        settings
+impl RenderArgs {
+    /// The job these flags ask for, with the chapter's `size` and `samples` per pixel unless a
+    /// flag says otherwise: jittered samples from `--seed`'s stream (or the shard's).
+    pub fn open(&self, size: (u32, u32), samples: u32) -> Result<Job, Error> {
+        let mut job = self.image.open(size)?;
+        let noise = &self.noise;
+        job.settings.sampling = Sampling::Jittered {
+            samples: noise.samples.unwrap_or(samples),
+        };
+        job.settings.seed = noise.seed;
+        job.settings.shard = noise.shard;
+        Ok(job)
     }
 }

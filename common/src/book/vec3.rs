@@ -114,6 +114,42 @@ impl Vec3 {
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
+
+    /// The smaller of each pair of components.
+    #[inline]
+    #[must_use]
+    pub fn min(self, other: Vec3) -> Vec3 {
+        Vec3::new(
+            self.x.min(other.x),
+            self.y.min(other.y),
+            self.z.min(other.z),
+        )
+    }
+
+    /// The larger of each pair of components.
+    #[inline]
+    #[must_use]
+    pub fn max(self, other: Vec3) -> Vec3 {
+        Vec3::new(
+            self.x.max(other.x),
+            self.y.max(other.y),
+            self.z.max(other.z),
+        )
+    }
+
+    /// The largest component in absolute value: the scale of the vector's rounding error.
+    #[inline]
+    #[must_use]
+    pub fn max_abs(self) -> f64 {
+        self.x.abs().max(self.y.abs()).max(self.z.abs())
+    }
+
+    /// The components as an array, to index by axis.
+    #[inline]
+    #[must_use]
+    pub const fn to_array(self) -> [f64; 3] {
+        [self.x, self.y, self.z]
+    }
 }
 
 // ANCHOR: add
@@ -205,6 +241,14 @@ impl Index<usize> for Vec3 {
             2 => &self.z,
             _ => panic!("Vec3 index {i} out of range 0..3"),
         }
+    }
+}
+
+impl From<[f64; 3]> for Vec3 {
+    /// Three plain numbers as a vector, as chapter 1 computes its colour before there is one.
+    #[inline]
+    fn from([x, y, z]: [f64; 3]) -> Vec3 {
+        Vec3::new(x, y, z)
     }
 }
 

@@ -1,9 +1,9 @@
 //! Chapter 12 (beyond the book): axis-aligned bounding boxes, which a bounding volume hierarchy
 //! builds from and tests (four at a time, in `bvh`) before it tests the spheres inside.
 
-use crate::ray::Ray;
-use crate::sphere::Sphere;
-use crate::vec3::{Point3, Vec3};
+use crate::book::ray::Ray;
+use crate::book::sphere::Sphere;
+use crate::book::vec3::{Point3, Vec3};
 
 /// The box of points `min ≤ p ≤ max`, component by component.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,7 +34,7 @@ impl RayInverse {
         let (o, d) = (ray.origin, ray.direction);
         let inv_direction = [1.0 / d.x, 1.0 / d.y, 1.0 / d.z];
         RayInverse {
-            origin: [o.x, o.y, o.z],
+            origin: o.to_array(),
             inv_direction,
             // 1/−0 is −∞: the sign of the reciprocal, not of the direction, orders the faces.
             negative: inv_direction.map(|i| i < 0.0),
@@ -54,16 +54,8 @@ impl Aabb {
     #[must_use]
     pub fn union(self, other: Aabb) -> Aabb {
         Aabb {
-            min: Vec3::new(
-                self.min.x.min(other.min.x),
-                self.min.y.min(other.min.y),
-                self.min.z.min(other.min.z),
-            ),
-            max: Vec3::new(
-                self.max.x.max(other.max.x),
-                self.max.y.max(other.max.y),
-                self.max.z.max(other.max.z),
-            ),
+            min: self.min.min(other.min),
+            max: self.max.max(other.max),
         }
     }
 
@@ -76,7 +68,7 @@ impl Aabb {
     pub fn around<M>(sphere: &Sphere<M>) -> Aabb {
         let r = sphere.radius.abs();
         let c = sphere.center;
-        let scale = r + c.x.abs().max(c.y.abs()).max(c.z.abs());
+        let scale = r + c.max_abs();
         let half = Vec3::splat(r + 1e-6 * scale);
         Aabb {
             min: c - half,
@@ -88,7 +80,7 @@ impl Aabb {
     #[inline]
     #[must_use]
     pub fn corners(&self) -> ([f64; 3], [f64; 3]) {
-        (array(self.min), array(self.max))
+        (self.min.to_array(), self.max.to_array())
     }
 
     /// The centre of the box.
@@ -107,12 +99,6 @@ impl Aabb {
         }
         d.x * d.y + d.y * d.z + d.z * d.x
     }
-}
-
-/// A vector's components as an array.
-#[inline]
-fn array(v: Vec3) -> [f64; 3] {
-    [v.x, v.y, v.z]
 }
 
 #[cfg(test)]

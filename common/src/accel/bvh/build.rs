@@ -2,7 +2,7 @@
 //! binary tree, which is then widened to four children a node for the traversal.
 
 use super::{Child, MAX_DEPTH, MAX_LEAF, Node, TRAVERSAL_COST, WIDTH};
-use crate::aabb::Aabb;
+use crate::accel::aabb::Aabb;
 
 /// A sphere being sorted into the tree.
 #[derive(Clone, Copy)]

@@ -18,10 +18,10 @@
 
 mod build;
 
-use crate::aabb::{Aabb, RayInverse};
-use crate::hittable::{HitRecord, Hittable, HittableList};
-use crate::ray::Ray;
-use crate::sphere::Sphere;
+use crate::accel::aabb::{Aabb, RayInverse};
+use crate::book::hittable::{HitRecord, Hittable, HittableList};
+use crate::book::ray::Ray;
+use crate::book::sphere::Sphere;
 use build::{Item, build, widen};
 
 /// The most spheres a leaf may hold.
@@ -351,8 +351,8 @@ impl<M> Bvh<M> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::random::{pixel_rng, random_unit_vector, uniform};
-    use crate::vec3::Vec3;
+    use crate::book::random::{pixel_rng, random_unit_vector, uniform};
+    use crate::book::vec3::Vec3;
 
     /// `n` random spheres, a ground-like giant, then a coincident twin of every one, so
     /// every hit is a tie that the list gives to the first.

@@ -1,57 +1,20 @@
-//! Chapter 6: the render loop, which samples every pixel in parallel and averages the samples.
+//! Beyond the book: the loop that runs a render, every row in parallel on a thread pool, with a
+//! progress bar, interrupt polling and a line of statistics; each pixel's colour is chapter 6's
+//! [`pixel_color`].
 //!
 //! Each pixel draws from its own generator, seeded from the image's seed and the pixel's index,
 //! so the image does not depend on how rows are shared between threads.
 
-use crate::image::Image;
-use crate::interrupt::Interrupt;
-use crate::random::{PixelRng, pixel_rng, shard_seed, uniform};
-use crate::shard::{Sampled, Shard};
-use crate::vec3::Color;
+use crate::book::image::Image;
+use crate::book::random::pixel_rng;
+use crate::book::sampling::{Sampler, Sampling, pixel_color};
+use crate::book::vec3::Color;
+use crate::plumbing::interrupt::Interrupt;
+use crate::shards::shard::{Provenance, Shard, shard_seed};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
-
-/// Where in a pixel its samples fall.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Sampling {
-    /// One sample at the pixel's lower-left corner, u = i/nx, v = j/ny (chapters 1 to 5).
-    PixelCorner,
-    /// `samples` samples at uniformly random points, u = (i + ξ)/nx, v = (j + ξ)/ny (chapter 6 on).
-    Jittered {
-        /// Samples per pixel.
-        samples: u32,
-    },
-    /// Beyond the book: `samples` samples, one uniformly random point in each cell of a
-    /// cols × rows grid over the pixel (cols · rows = samples, as square as divides evenly).
-    Stratified {
-        /// Samples per pixel.
-        samples: u32,
-    },
-}
-
-impl Sampling {
-    /// How many samples each pixel takes.
-    #[must_use]
-    pub fn samples(self) -> u32 {
-        match self {
-            Sampling::PixelCorner => 1,
-            Sampling::Jittered { samples } | Sampling::Stratified { samples } => samples,
-        }
-    }
-
-    /// The stratified grid for `samples`: (cols, rows) with rows the largest divisor of
-    /// `samples` not above its square root, so every cell gets exactly one sample.
-    #[must_use]
-    pub fn strata(samples: u32) -> (u32, u32) {
-        let rows = (1..=samples.isqrt().max(1))
-            .rev()
-            .find(|r| samples % r == 0)
-            .unwrap_or(1);
-        (samples / rows.max(1), rows)
-    }
-}
 
 /// What to render: the size, the sampling, the seed and the threads.
 #[derive(Clone, Debug, PartialEq)]
@@ -114,12 +77,19 @@ impl RenderSettings {
         }
     }
 
-    /// What the image will record of its sampling: none for the book's unsampled chapters.
+    /// The image's width divided by its height.
     #[must_use]
-    pub fn sampled(&self) -> Option<Sampled> {
+    pub fn aspect(&self) -> f64 {
+        f64::from(self.width) / f64::from(self.height)
+    }
+
+    /// What a `.pfm` of this render records of its sampling: none for the book's unsampled
+    /// chapters.
+    #[must_use]
+    pub fn provenance(&self) -> Option<Provenance> {
         match self.sampling {
             Sampling::PixelCorner => None,
-            Sampling::Jittered { samples } | Sampling::Stratified { samples } => Some(Sampled {
+            Sampling::Jittered { samples } | Sampling::Stratified { samples } => Some(Provenance {
                 samples: samples.into(),
                 seed: Some(self.seed),
                 shard: self.shard,
@@ -140,22 +110,6 @@ impl RenderSettings {
     pub fn threads(mut self, threads: usize) -> RenderSettings {
         self.threads = threads;
         self
-    }
-}
-
-/// What one sample may use: the pixel's generator, and a counter of the rays it traces.
-#[derive(Debug)]
-pub struct Sampler {
-    /// The pixel's own generator.
-    pub rng: PixelRng,
-    rays: u64,
-}
-
-impl Sampler {
-    /// Counts one traced ray, for the statistics line.
-    #[inline]
-    pub fn count_ray(&mut self) {
-        self.rays += 1;
     }
 }
 
@@ -210,7 +164,7 @@ where
             .enumerate()
             .map(|(row, out)| {
                 // Rows are stored top first; the book counts j from the bottom.
-                let j = ny - 1 - row;
+                let j = (ny - 1 - row) as u32;
                 let counts = render_row(settings, j, out, &sample);
                 progress.inc(1);
                 counts
@@ -232,22 +186,34 @@ where
     if settings.report && !interrupted {
         eprintln!("{}", stats_line(settings, &stats));
     }
-    let image = Image::from_pixels(settings.width, settings.height, pixels);
     Rendered {
-        image: image.with_sampled(settings.sampled()),
+        image: Image::from_pixels(settings.width, settings.height, pixels),
         stats,
     }
 }
 
-// ANCHOR: render_row
+/// Renders the book's unsampled images of chapters 1 to 5: `color(u, v)` at each pixel's
+/// lower-left corner, u = i/nx and v = j/ny, tracing `rays_per_pixel` rays there (0 for the
+/// first two chapters, which trace none; the count is for the statistics line).
+pub fn render_corners<F, C>(settings: &RenderSettings, rays_per_pixel: u64, color: F) -> Rendered
+where
+    F: Fn(f64, f64) -> C + Sync,
+    C: Into<Color>,
+{
+    render(settings, |u, v, sampler| {
+        for _ in 0..rays_per_pixel {
+            sampler.count_ray();
+        }
+        color(u, v).into()
+    })
+}
+
 /// Renders row `j` (counted from the bottom) into `out`; returns (rays, non-finite samples).
-fn render_row<F>(settings: &RenderSettings, j: usize, out: &mut [Color], sample: &F) -> (u64, u64)
+fn render_row<F>(settings: &RenderSettings, j: u32, out: &mut [Color], sample: &F) -> (u64, u64)
 where
     F: Fn(f64, f64, &mut Sampler) -> Color,
 {
-    let (nx, ny) = (settings.width as f64, settings.height as f64);
     let (mut rays, mut non_finite) = (0, 0);
-    let width = out.len();
     let stream = settings.stream();
     let stopped = || {
         settings
@@ -255,47 +221,29 @@ where
             .as_ref()
             .is_some_and(Interrupt::is_raised)
     };
-    for (i, pixel) in out.iter_mut().enumerate() {
-        let index = (j * width + i) as u64;
-        let mut sampler = Sampler {
-            rng: pixel_rng(stream, index),
-            rays: 0,
-        };
-        let mut sum = Color::ZERO;
-        let mut finite = 0u32;
-        let (cols, rows) = Sampling::strata(settings.sampling.samples());
-        for s in 0..settings.sampling.samples() {
-            // Polled every sample, so even one pixel of millions of samples stops promptly.
-            if stopped() {
-                return (rays, non_finite);
-            }
-            let (du, dv) = match settings.sampling {
-                Sampling::PixelCorner => (0.0, 0.0),
-                Sampling::Jittered { .. } => (uniform(&mut sampler.rng), uniform(&mut sampler.rng)),
-                Sampling::Stratified { .. } => (
-                    (f64::from(s % cols) + uniform(&mut sampler.rng)) / f64::from(cols),
-                    (f64::from(s / cols) + uniform(&mut sampler.rng)) / f64::from(rows),
-                ),
-            };
-            let c = sample((i as f64 + du) / nx, (j as f64 + dv) / ny, &mut sampler);
-            // A NaN or infinity would poison the whole pixel: leave it out and count it.
-            if c.is_finite() {
-                sum += c;
-                finite += 1;
-            } else {
-                non_finite += 1;
-            }
-        }
-        *pixel = if finite > 0 {
-            sum / f64::from(finite)
-        } else {
+    // Polled every sample, so even one pixel of millions of samples stops promptly: once the
+    // flag is up, the pixel's remaining samples cost a draw each and trace nothing.
+    let polled = |u: f64, v: f64, s: &mut Sampler| {
+        if stopped() {
             Color::ZERO
-        };
-        rays += sampler.rays;
+        } else {
+            sample(u, v, s)
+        }
+    };
+    for (i, pixel) in (0..settings.width).zip(out.iter_mut()) {
+        if stopped() {
+            break;
+        }
+        let index = u64::from(j) * u64::from(settings.width) + u64::from(i);
+        let mut sampler = Sampler::new(pixel_rng(stream, index));
+        let size = (settings.width, settings.height);
+        let p = pixel_color(i, j, size, settings.sampling, &mut sampler, polled);
+        *pixel = p.color;
+        rays += sampler.rays();
+        non_finite += p.non_finite;
     }
     (rays, non_finite)
 }
-// ANCHOR_END: render_row
 
 fn progress_bar(settings: &RenderSettings) -> ProgressBar {
     if !settings.report || !std::io::stderr().is_terminal() {
@@ -337,6 +285,7 @@ pub fn stats_line(settings: &RenderSettings, stats: &RenderStats) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::book::random::uniform;
 
     #[test]
     fn pixel_corners_are_the_books_u_and_v() {
@@ -408,7 +357,7 @@ mod tests {
         let flag = Interrupt::new();
         let mut settings = RenderSettings::new(8, 4).jittered(1000);
         settings.interrupt = Some(flag.clone());
-        flag.raise(crate::interrupt::SIGINT);
+        flag.raise(crate::plumbing::interrupt::SIGINT);
         let r = render(&settings, |_, _, s| {
             s.count_ray();
             Color::ONE
@@ -430,8 +379,12 @@ mod tests {
         assert_ne!(zero.pixels(), one.pixels());
         let again = noise(&base.clone().shard(Shard { index: 1, count: 2 })).image;
         assert_eq!(one, again);
-        let sampled = one.sampled().unwrap();
-        assert_eq!((sampled.samples, sampled.seed), (4, Some(5)));
-        assert_eq!(sampled.streams, vec![shard_seed(5, 1)]);
+        let provenance = base
+            .clone()
+            .shard(Shard { index: 1, count: 2 })
+            .provenance();
+        let provenance = provenance.unwrap();
+        assert_eq!((provenance.samples, provenance.seed), (4, Some(5)));
+        assert_eq!(provenance.streams, vec![shard_seed(5, 1)]);
     }
 }

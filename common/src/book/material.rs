@@ -1,11 +1,11 @@
 //! Chapter 8: materials, which decide whether a ray that hits them is absorbed or scattered, and
 //! how much of each colour survives the bounce (chapter 9 adds glass).
 
-use crate::diffuse::Diffuse;
-use crate::hittable::HitRecord;
-use crate::random::{Rng, random_in_unit_sphere, uniform};
-use crate::ray::Ray;
-use crate::vec3::{Color, Vec3};
+use crate::book::diffuse::Diffuse;
+use crate::book::hittable::HitRecord;
+use crate::book::random::{Rng, random_in_unit_sphere, uniform};
+use crate::book::ray::Ray;
+use crate::book::vec3::{Color, Vec3};
 
 // ANCHOR: scatter_struct
 /// A bounce that was not absorbed: the ray that leaves, and the colour it is multiplied by.
@@ -173,6 +173,19 @@ pub fn fresnel(cos_i: f64, n1: f64, n2: f64) -> f64 {
     0.5 * (rs * rs + rp * rp)
 }
 
+/// The normal on the side `ray` comes from, and the ratio η₁/η₂ of the indices it crosses, at
+/// a hit on glass of index `n` in air.
+#[inline]
+#[must_use]
+pub fn dielectric_sides(ray: &Ray, rec: &HitRecord<'_, Material>, n: f64) -> (Vec3, f64) {
+    // The normal points out of the glass: a ray along it is leaving.
+    if ray.direction.dot(rec.normal) > 0.0 {
+        (-rec.normal, n)
+    } else {
+        (rec.normal, 1.0 / n)
+    }
+}
+
 // ANCHOR: dielectric
 /// Glass: refract where Snell's law allows, reflect otherwise, and reflect anyway with the
 /// probability the chosen reflectance gives.
@@ -186,12 +199,7 @@ fn dielectric_scatter<R: Rng + ?Sized>(
     let d = ray.direction;
     let d_dot_n = d.dot(rec.normal);
     let cos_in = d_dot_n.abs() / d.length();
-    // The normal points out of the glass: a ray along it is leaving.
-    let (outward_normal, ratio) = if d_dot_n > 0.0 {
-        (-rec.normal, n)
-    } else {
-        (rec.normal, 1.0 / n)
-    };
+    let (outward_normal, ratio) = dielectric_sides(ray, rec, n);
     let leaving = d_dot_n > 0.0;
     let refracted = refract(d, outward_normal, ratio);
     let reflect_probability = match refracted {

@@ -1,54 +1,9 @@
-//! Chapter 1: the image, a buffer of linear colours, and the formats it is written in.
+//! Beyond the book: the file formats an image is written in besides the book's PPM (PNG, and
+//! the Portable Float Map of linear colour that shards are merged from), and reading a PFM back.
 
-use crate::shard::Sampled;
-use crate::vec3::Color;
+use crate::book::image::{Gamma, Image};
+use crate::book::vec3::Color;
 use std::io::{self, Read, Write};
-
-/// How linear colour becomes the numbers in an 8-bit file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Gamma {
-    /// Written as computed, as the book does up to chapter 6.
-    Linear,
-    /// Square root first (gamma 2), as the book does from chapter 7.
-    Two,
-}
-
-// ANCHOR: gamma
-impl Gamma {
-    /// Applies the transfer function to one linear channel.
-    #[inline]
-    #[must_use]
-    pub fn encode(self, c: f64) -> f64 {
-        match self {
-            Gamma::Linear => c,
-            // A negative channel has no square root: it is black.
-            Gamma::Two => c.max(0.0).sqrt(),
-        }
-    }
-}
-// ANCHOR_END: gamma
-
-// ANCHOR: to_byte
-/// The book's quantisation, `int(255.99 · c)`, for a channel already gamma-encoded.
-///
-/// Values outside [0, 1] (and NaN) are clamped first so a stray sample cannot wrap around.
-#[inline]
-#[must_use]
-pub fn to_byte(c: f64) -> u8 {
-    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    (255.99 * c) as u8
-}
-// ANCHOR_END: to_byte
-
-/// A width × height grid of linear colours, stored top row first (the order files are written in),
-/// and how they were sampled, if they were.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Image {
-    width: u32,
-    height: u32,
-    pixels: Vec<Color>,
-    sampled: Option<Sampled>,
-}
 
 /// The file formats an image can be written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,90 +30,14 @@ impl Format {
 }
 
 impl Image {
-    /// An image from its pixels, top row first; panics if the count is not width × height.
-    #[must_use]
-    pub fn from_pixels(width: u32, height: u32, pixels: Vec<Color>) -> Image {
-        assert_eq!(
-            pixels.len(),
-            width as usize * height as usize,
-            "pixel count"
-        );
-        Image {
-            width,
-            height,
-            pixels,
-            sampled: None,
-        }
-    }
-
-    /// The same image, recording how its pixels were sampled (written beside a `.pfm`).
-    #[must_use]
-    pub fn with_sampled(mut self, sampled: Option<Sampled>) -> Image {
-        self.sampled = sampled;
-        self
-    }
-
-    /// How the pixels were sampled, if the render sampled them.
-    #[must_use]
-    pub fn sampled(&self) -> Option<&Sampled> {
-        self.sampled.as_ref()
-    }
-
-    /// The width in pixels (the book's `nx`).
-    #[must_use]
-    pub fn width(&self) -> u32 {
-        self.width
-    }
-
-    /// The height in pixels (the book's `ny`).
-    #[must_use]
-    pub fn height(&self) -> u32 {
-        self.height
-    }
-
-    /// The pixels, top row first, left to right within a row.
-    #[must_use]
-    pub fn pixels(&self) -> &[Color] {
-        &self.pixels
-    }
-
-    /// The pixel in column `i` and row `j`, with `j` counted from the bottom as the book counts.
-    #[must_use]
-    pub fn get(&self, i: u32, j: u32) -> Color {
-        let row = (self.height - 1 - j) as usize;
-        self.pixels[row * self.width as usize + i as usize]
-    }
-
-    /// The 8-bit RGB bytes of every pixel, top row first, after `gamma`.
-    #[must_use]
-    pub fn to_rgb8(&self, gamma: Gamma) -> Vec<u8> {
-        self.pixels
-            .iter()
-            .flat_map(|c| [c.x, c.y, c.z])
-            .map(|c| to_byte(gamma.encode(c)))
-            .collect()
-    }
-
-    // ANCHOR: write_ppm
-    /// Writes the book's plain-text P3 file: a header, then one `r g b` line per pixel.
-    pub fn write_ppm<W: Write>(&self, out: W, gamma: Gamma) -> io::Result<()> {
-        let mut out = io::BufWriter::new(out);
-        write!(out, "P3\n{} {}\n255\n", self.width, self.height)?;
-        for rgb in self.to_rgb8(gamma).chunks_exact(3) {
-            writeln!(out, "{} {} {}", rgb[0], rgb[1], rgb[2])?;
-        }
-        out.flush()
-    }
-    // ANCHOR_END: write_ppm
-
     /// Writes a PNG of 8-bit channels after `gamma`.
     pub fn write_png<W: Write>(&self, out: W, gamma: Gamma) -> io::Result<()> {
         use ::image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
         PngEncoder::new(io::BufWriter::new(out))
             .write_image(
                 &self.to_rgb8(gamma),
-                self.width,
-                self.height,
+                self.width(),
+                self.height(),
                 ExtendedColorType::Rgb8,
             )
             .map_err(io::Error::other)
@@ -169,8 +48,8 @@ impl Image {
     pub fn write_pfm<W: Write>(&self, out: W) -> io::Result<()> {
         let mut out = io::BufWriter::new(out);
         // A negative scale marks little-endian samples.
-        write!(out, "PF\n{} {}\n-1.0\n", self.width, self.height)?;
-        for row in self.pixels.chunks_exact(self.width as usize).rev() {
+        write!(out, "PF\n{} {}\n-1.0\n", self.width(), self.height())?;
+        for row in self.pixels().chunks_exact(self.width() as usize).rev() {
             for c in row {
                 for v in [c.x, c.y, c.z] {
                     out.write_all(&(v as f32).to_le_bytes())?;
@@ -273,29 +152,6 @@ mod tests {
                 Color::new(1.0, 1.0, 1.0),
             ],
         )
-    }
-
-    #[test]
-    fn quantisation_is_the_books() {
-        assert_eq!(to_byte(0.0), 0);
-        assert_eq!(to_byte(1.0), 255);
-        assert_eq!(to_byte(0.5), 127);
-        assert_eq!(to_byte(2.0), 255);
-        assert_eq!(to_byte(-1.0), 0);
-        assert_eq!(to_byte(f64::NAN), 0);
-        assert_eq!(Gamma::Two.encode(0.25), 0.5);
-        assert_eq!(Gamma::Two.encode(-0.25), 0.0);
-    }
-
-    #[test]
-    fn ppm_is_written_top_row_first() {
-        let mut out = Vec::new();
-        two_by_two().write_ppm(&mut out, Gamma::Linear).unwrap();
-        assert_eq!(
-            String::from_utf8(out).unwrap(),
-            "P3\n2 2\n255\n255 0 0\n0 255 0\n0 0 255\n255 255 255\n"
-        );
-        assert_eq!(two_by_two().get(0, 0), Color::new(0.0, 0.0, 1.0));
     }
 
     #[test]

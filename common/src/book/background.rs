@@ -1,7 +1,7 @@
 //! Chapter 3: the sky, a vertical blend from white to blue seen by every ray that hits nothing.
 
-use crate::ray::Ray;
-use crate::vec3::Color;
+use crate::book::ray::Ray;
+use crate::book::vec3::Color;
 
 // ANCHOR: background
 /// The background colour for a ray: white at the bottom of the view, light blue at the top,

@@ -3,7 +3,7 @@
 //! Every sampling function takes the generator from its caller; there is no global generator,
 //! so the same seed gives the same image whatever the thread count.
 
-use crate::vec3::Vec3;
+use crate::book::vec3::Vec3;
 pub use rand::Rng;
 use rand_pcg::Pcg64Mcg;
 
@@ -29,15 +29,6 @@ pub fn pixel_rng(seed: u64, pixel: u64) -> PixelRng {
     PixelRng::new((u128::from(hi) << 64) | u128::from(lo))
 }
 // ANCHOR_END: pixel_rng
-
-/// The seed of shard `index`'s random stream: distinct for every shard of one seed (each step
-/// is a bijection), and unrelated to the plain seed's stream, so shards add new samples.
-#[must_use]
-pub const fn shard_seed(seed: u64, index: u32) -> u64 {
-    // The tag keeps shard 0 of seed s away from the stream of an unsharded render of seed s.
-    const TAG: u64 = 0x7368_6172_6400_0000; // "shard" in ASCII
-    splitmix64(seed ^ splitmix64(TAG | index as u64))
-}
 
 // ANCHOR: uniform
 /// A uniform number in [0, 1): the book's `drand48()`, from the top 53 bits of one draw.
@@ -99,17 +90,6 @@ mod tests {
         assert!(a.windows(2).all(|w| w[0] == w[1]));
         assert_ne!(pixel_rng(7, 3).next_u64(), pixel_rng(7, 4).next_u64());
         assert_ne!(pixel_rng(7, 3).next_u64(), pixel_rng(8, 3).next_u64());
-    }
-
-    #[test]
-    fn shard_streams_differ_from_each_other_and_the_seed() {
-        let seeds: Vec<u64> = (0..64).map(|k| shard_seed(9, k)).collect();
-        for (a, x) in seeds.iter().enumerate() {
-            assert_ne!(*x, 9);
-            assert!(seeds[a + 1..].iter().all(|y| y != x));
-        }
-        assert_eq!(shard_seed(9, 3), shard_seed(9, 3));
-        assert_ne!(shard_seed(9, 3), shard_seed(10, 3));
     }
 
     #[test]

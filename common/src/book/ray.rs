@@ -1,6 +1,6 @@
 //! Chapter 3: `Ray`, a half-line from an origin along a direction.
 
-use crate::vec3::{Point3, Vec3};
+use crate::book::vec3::{Point3, Vec3};
 
 // ANCHOR: ray
 /// The ray `p(t) = origin + t·direction`; the direction need not be unit length.

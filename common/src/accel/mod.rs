@@ -1,0 +1,5 @@
+//! Beyond the book: acceleration, the boxes and the bounding volume hierarchy that find a ray's
+//! hit among thousands of spheres without testing each.
+
+pub mod aabb;
+pub mod bvh;
