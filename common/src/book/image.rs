@@ -1,4 +1,4 @@
-//! Chapter 1: the image, a buffer of linear colours, and the formats it is written in.
+//! Chapter 1: the image, a buffer of linear colours, and the book's PPM it is written as.
 
 use crate::book::vec3::Color;
 use std::io::{self, Write};

@@ -1,4 +1,4 @@
-//! Chapter 1: stopping cleanly on SIGINT or SIGTERM, so an interrupted render writes nothing.
+//! Beyond the book: stopping cleanly on SIGINT or SIGTERM, so an interrupted render writes nothing.
 //!
 //! A signal only sets a flag; the render loop polls it between samples and stops, and writing
 //! an image checks it before the rename, so the temporary file is dropped (deleted) and a file

@@ -1,4 +1,5 @@
-//! Chapter 12: averaging shards into one image, each weighed by its samples per pixel.
+//! Beyond the book (chapter 12's closing suggestion): averaging shards into one image, each
+//! weighed by its samples per pixel.
 //!
 //! A shard is a `.pfm` with its record beside it (see `shard`). Shards of one image share a size,
 //! a scene and a gamma, and no two share a random stream; anything else is refused, since its

@@ -1,4 +1,5 @@
-//! Chapter 12: one image rendered as shards on many cores or machines, and the record each keeps.
+//! Beyond the book (chapter 12's closing suggestion): one image rendered as shards on many
+//! cores or machines, and the record each keeps.
 //!
 //! The book ends by suggesting copies of the program run with different seeds and averaged. A
 //! shard is such a copy: `--shard K/N` gives it a random stream of its own, and a `.pfm` image
