@@ -2,10 +2,10 @@
 //! by the page that makes the claim, and each figure a page quotes is computed here.
 
 use common::Ray;
-use common::background::background;
-use common::camera::Camera;
-use common::image::to_byte;
-use common::vec3::Point3;
+use common::book::background::background;
+use common::book::camera::Camera;
+use common::book::image::to_byte;
+use common::book::vec3::Point3;
 
 const NX: u32 = 200;
 const NY: u32 = 100;
@@ -96,7 +96,7 @@ fn chapter_1s_corners_are_dark_blue_and_nearly_yellow() {
     // The file's first pixel is the top-left one; the bottom-left corner, r = g = 0, keeps the
     // constant blue 0.2: int(255.99 · 0.2) = 51, a dark blue rather than black.
     let image =
-        ch01_output_image::render_gradient(&common::render::RenderSettings::new(NX, NY)).image;
+        ch01_output_image::render_gradient(&common::plumbing::render::RenderSettings::new(NX, NY)).image;
     let bytes = |i, j| {
         let c = image.get(i, j);
         [to_byte(c.x), to_byte(c.y), to_byte(c.z)]

@@ -1,12 +1,12 @@
 //! What the book's pages say about chapters 7 to 12, measured: each figure a page quotes is
 //! computed here, by the test the page cites, so a change that moves it fails.
 
-use common::background::background;
-use common::bug::Bug;
-use common::diffuse::Diffuse;
-use common::image::{Gamma, to_byte};
-use common::material::refract;
-use common::random::pixel_rng;
+use common::book::background::background;
+use common::book::diffuse::Diffuse;
+use common::book::image::{Gamma, to_byte};
+use common::book::material::refract;
+use common::book::random::pixel_rng;
+use common::museum::bug::Bug;
 use common::{Camera, Hittable, Point3, Ray, Sphere, Vec3};
 use weekend_tests::stats::Moments;
 
