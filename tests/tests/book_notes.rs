@@ -96,7 +96,8 @@ fn chapter_1s_corners_are_dark_blue_and_nearly_yellow() {
     // The file's first pixel is the top-left one; the bottom-left corner, r = g = 0, keeps the
     // constant blue 0.2: int(255.99 · 0.2) = 51, a dark blue rather than black.
     let image =
-        ch01_output_image::render_gradient(&common::plumbing::render::RenderSettings::new(NX, NY)).image;
+        ch01_output_image::render_gradient(&common::plumbing::render::RenderSettings::new(NX, NY))
+            .image;
     let bytes = |i, j| {
         let c = image.get(i, j);
         [to_byte(c.x), to_byte(c.y), to_byte(c.z)]
