@@ -9,8 +9,8 @@ use common::book::trace::Tracer;
 use common::plumbing::render::{RenderSettings, Rendered, render};
 use common::{Color, Material, Sphere};
 
-/// A scene: its spheres and its camera.
-pub struct Scene {
+/// A set-up to render: a chapter's spheres and its camera (its `--scene` picks among them).
+pub struct Setup {
     /// The spheres.
     pub world: HittableList<Sphere<Material>>,
     /// The camera (a lens only in chapter 11).
@@ -21,9 +21,9 @@ pub struct Scene {
 /// reflectance as a Lambertian albedo, so the material tracer can render them (the chapter's own
 /// loop has no materials and no bounce limit; the tracer stops at 50, which no path here nears).
 #[must_use]
-pub fn ch07() -> Scene {
+pub fn ch07() -> Setup {
     let grey = Material::lambertian(Color::splat(ch07_diffuse::REFLECTANCE));
-    Scene {
+    Setup {
         world: ch05_normals::world()
             .objects
             .iter()
@@ -35,8 +35,8 @@ pub fn ch07() -> Scene {
 
 /// Chapter 8's own scene through the book's fixed camera.
 #[must_use]
-pub fn ch08() -> Scene {
-    Scene {
+pub fn ch08() -> Setup {
+    Setup {
         world: ch08_metal::world(),
         camera: Camera::AXIS_ALIGNED,
     }
@@ -44,8 +44,8 @@ pub fn ch08() -> Scene {
 
 /// Chapter 9's own scene through the book's fixed camera.
 #[must_use]
-pub fn ch09() -> Scene {
-    Scene {
+pub fn ch09() -> Setup {
+    Setup {
         world: ch09_dielectric::world(),
         camera: Camera::AXIS_ALIGNED,
     }
@@ -53,9 +53,9 @@ pub fn ch09() -> Scene {
 
 /// Chapter 10's last image, as the chapter builds it, for a 2:1 image.
 #[must_use]
-pub fn ch10() -> Scene {
+pub fn ch10() -> Setup {
     let zoom = ch10_camera::Scene::Zoom;
-    Scene {
+    Setup {
         world: ch10_camera::world(zoom),
         camera: ch10_camera::camera(zoom, 2.0),
     }
@@ -63,8 +63,8 @@ pub fn ch10() -> Scene {
 
 /// Chapter 11's scene and lens, as the chapter builds them, for a 2:1 image.
 #[must_use]
-pub fn ch11() -> Scene {
-    Scene {
+pub fn ch11() -> Setup {
+    Setup {
         world: ch09_dielectric::world(),
         camera: ch11_defocus::camera(2.0),
     }
@@ -73,10 +73,10 @@ pub fn ch11() -> Scene {
 /// Renders `scene` with `tracer`, each camera ray through the lens (a pinhole camera's lens has
 /// radius 0, so its rays start at the centre; the draw is made all the same).
 #[must_use]
-pub fn render_scene(scene: &Scene, tracer: &Tracer, settings: &RenderSettings) -> Rendered {
+pub fn render_setup(setup: &Setup, tracer: &Tracer, settings: &RenderSettings) -> Rendered {
     render(settings, |u, v, sampler| {
-        let ray = scene.camera.get_ray_through_lens(u, v, &mut sampler.rng);
-        tracer.ray_color(&ray, &scene.world, sampler)
+        let ray = setup.camera.get_ray_through_lens(u, v, &mut sampler.rng);
+        tracer.ray_color(&ray, &setup.world, sampler)
     })
 }
 

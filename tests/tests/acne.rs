@@ -12,7 +12,7 @@ use common::book::random::{pixel_rng, random_unit_vector};
 use common::book::trace::Tracer;
 use common::plumbing::render::RenderSettings;
 use common::{Ray, Sphere, Vec3};
-use weekend_tests::scenes::{Scene, ch07, ch09, render_scene, rmse};
+use weekend_tests::scenes::{Setup, ch07, ch09, render_setup, rmse};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Guard {
@@ -111,7 +111,7 @@ fn t_min_zero_shows_acne_and_0_001_holds_only_at_the_books_scale() {
 }
 
 /// `scene` with every length multiplied by `k` (the image is unchanged in exact arithmetic).
-fn scaled(k: f64) -> Scene {
+fn scaled(k: f64) -> Setup {
     let mut s = ch07();
     for o in &mut s.world.objects {
         o.center *= k;
@@ -132,11 +132,11 @@ fn the_image_does_not_depend_on_the_scenes_scale_with_the_offset() {
         acne,
         ..Tracer::BOOK
     };
-    let reference = render_scene(&scaled(1.0), &tracer(AcneGuard::TMin(0.001)), &settings);
+    let reference = render_setup(&scaled(1.0), &tracer(AcneGuard::TMin(0.001)), &settings);
     let (mut offset_worst, mut book_worst): (f64, f64) = (0.0, 0.0);
     for k in [1e-3, 1.0, 1e3] {
-        let book = render_scene(&scaled(k), &tracer(AcneGuard::TMin(0.001)), &settings);
-        let fix = render_scene(&scaled(k), &tracer(AcneGuard::Offset), &settings);
+        let book = render_setup(&scaled(k), &tracer(AcneGuard::TMin(0.001)), &settings);
+        let fix = render_setup(&scaled(k), &tracer(AcneGuard::Offset), &settings);
         let (eb, ef) = (
             rmse(&book.image, Gamma::Two, &reference.image, Gamma::Two),
             rmse(&fix.image, Gamma::Two, &reference.image, Gamma::Two),
@@ -169,8 +169,8 @@ fn the_offset_renders_glass_as_the_book_does_at_the_books_scale() {
         acne,
         ..Tracer::BOOK
     };
-    let book = render_scene(&ch09(), &tracer(AcneGuard::TMin(0.001)), &settings);
-    let fix = render_scene(&ch09(), &tracer(AcneGuard::Offset), &settings);
+    let book = render_setup(&ch09(), &tracer(AcneGuard::TMin(0.001)), &settings);
+    let fix = render_setup(&ch09(), &tracer(AcneGuard::Offset), &settings);
     let e = rmse(&book.image, Gamma::Two, &fix.image, Gamma::Two);
     eprintln!("chapter 9 at the book's scale: RMSE offset vs t_min 0.001 {e:.2e}");
     assert!(e < 1e-9, "{e}");

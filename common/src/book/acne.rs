@@ -15,7 +15,8 @@ pub enum AcneGuard {
     TMin(f64),
     /// Beyond the book: re-project the hit onto the surface and start the next ray beyond the
     /// point's rounding bound along the normal, on the side it leaves to, with t_min = 0: holds
-    /// at any scale (see [`Bounded`](crate::book::hittable::Bounded)).
+    /// at any scale (see
+    /// [`Hittable::hit_bounded`](crate::book::hittable::Hittable::hit_bounded)).
     Offset,
 }
 

@@ -25,10 +25,10 @@ pub struct Camera {
     pub lens_radius: f64,
 }
 
+// ANCHOR: axis_aligned
 impl Camera {
-    // ANCHOR: axis_aligned
-    /// The book's fixed camera of chapters 3 to 9: at the origin, looking down −z at a 4 × 2
-    /// rectangle one unit away.
+    /// The book's fixed view of chapters 3 to 9 as a camera: chapter 3's eye at the origin,
+    /// looking down −z at a 4 × 2 rectangle one unit away.
     pub const AXIS_ALIGNED: Camera = Camera {
         origin: Vec3::ZERO,
         lower_left_corner: Vec3::new(-2.0, -1.0, -1.0),
@@ -38,9 +38,11 @@ impl Camera {
         v: Vec3::new(0.0, 1.0, 0.0),
         lens_radius: 0.0,
     };
-    // ANCHOR_END: axis_aligned
+}
+// ANCHOR_END: axis_aligned
 
-    // ANCHOR: fov
+// ANCHOR: fov
+impl Camera {
     /// Chapter 10's first camera: at the origin looking down −z, with a vertical field of view of
     /// `vfov` degrees and width/height ratio `aspect`.
     #[must_use]
@@ -55,18 +57,22 @@ impl Camera {
             ..Camera::AXIS_ALIGNED
         }
     }
-    // ANCHOR_END: fov
+}
+// ANCHOR_END: fov
 
-    // ANCHOR: look_at
+// ANCHOR: look_at
+impl Camera {
     /// Chapter 10's positionable camera: at `lookfrom`, facing `lookat`, with `vup` giving which
     /// way is up, and the field of view of [`Camera::with_fov`].
     #[must_use]
     pub fn look_at(lookfrom: Point3, lookat: Point3, vup: Vec3, vfov: f64, aspect: f64) -> Camera {
         Camera::with_lens(lookfrom, lookat, vup, vfov, aspect, 0.0, 1.0)
     }
-    // ANCHOR_END: look_at
+}
+// ANCHOR_END: look_at
 
-    // ANCHOR: lens
+// ANCHOR: lens
+impl Camera {
     /// Chapter 11's thin-lens camera: as [`Camera::look_at`], with a lens of diameter `aperture`
     /// focused at distance `focus_dist`, where the image rectangle is placed.
     #[must_use]
@@ -95,9 +101,11 @@ impl Camera {
             lens_radius: aperture / 2.0,
         }
     }
-    // ANCHOR_END: lens
+}
+// ANCHOR_END: lens
 
-    // ANCHOR: get_ray
+// ANCHOR: get_ray
+impl Camera {
     /// The pinhole ray through the image point (s, t), both in [0, 1] from the lower-left corner.
     ///
     /// The direction is left unnormalised, as the book leaves it; any lens is ignored.
@@ -109,9 +117,11 @@ impl Camera {
             self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin,
         )
     }
-    // ANCHOR_END: get_ray
+}
+// ANCHOR_END: get_ray
 
-    // ANCHOR: get_ray_lens
+// ANCHOR: get_ray_lens
+impl Camera {
     /// The ray through (s, t) from a random point of the lens: points on the plane of focus stay
     /// sharp, nearer and farther ones blur.
     #[inline]
@@ -122,9 +132,11 @@ impl Camera {
             self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin - offset,
         )
     }
-    // ANCHOR_END: get_ray_lens
+}
+// ANCHOR_END: get_ray_lens
 
-    // ANCHOR: lens_offset
+// ANCHOR: lens_offset
+impl Camera {
     /// A random point of the lens, as an offset from its centre in the plane the camera's `u`
     /// and `v` span.
     #[inline]
@@ -132,8 +144,8 @@ impl Camera {
         let rd = self.lens_radius * random_in_unit_disk(rng);
         self.u * rd.x + self.v * rd.y
     }
-    // ANCHOR_END: lens_offset
 }
+// ANCHOR_END: lens_offset
 
 /// How a camera ray leaves the camera (chapter 11): the book's is [`ThinLens`]; the bug
 /// museum supplies a mistaken one beside its fix.

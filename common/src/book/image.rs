@@ -97,8 +97,10 @@ impl Image {
             .map(|c| to_byte(gamma.encode(c)))
             .collect()
     }
+}
 
-    // ANCHOR: write_ppm
+// ANCHOR: write_ppm
+impl Image {
     /// Writes the book's plain-text P3 file: a header, then one `r g b` line per pixel.
     pub fn write_ppm<W: Write>(&self, out: W, gamma: Gamma) -> io::Result<()> {
         let mut out = io::BufWriter::new(out);
@@ -108,14 +110,15 @@ impl Image {
         }
         out.flush()
     }
-    // ANCHOR_END: write_ppm
 }
+// ANCHOR_END: write_ppm
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn two_by_two() -> Image {
+    /// A 2 × 2 image: red, green on the top row; blue, white on the bottom.
+    pub(crate) fn two_by_two() -> Image {
         // Top row: red, green; bottom row: blue, white.
         Image::from_pixels(
             2,

@@ -89,8 +89,10 @@ impl Material {
             reflectance: Reflectance::SchlickBook,
         }
     }
+}
 
-    // ANCHOR: scatter
+// ANCHOR: scatter
+impl Material {
     /// The bounce of `ray` at `rec`, or `None` if the ray is absorbed.
     pub fn scatter<R: Rng + ?Sized>(
         &self,
@@ -124,8 +126,8 @@ impl Material {
             )),
         }
     }
-    // ANCHOR_END: scatter
 }
+// ANCHOR_END: scatter
 
 // ANCHOR: reflect
 /// The mirror image of `v` about the plane of unit normal `n`: v − 2(v·n)n.

@@ -42,8 +42,10 @@ impl Sampling {
             .unwrap_or(1);
         (samples / rows.max(1), rows)
     }
+}
 
-    // ANCHOR: offset
+// ANCHOR: offset
+impl Sampling {
     /// Where sample `s` of a pixel falls, as (du, dv) from its lower-left corner, each in [0, 1).
     #[inline]
     pub fn offset(self, s: u32, rng: &mut PixelRng) -> (f64, f64) {
@@ -59,8 +61,8 @@ impl Sampling {
             }
         }
     }
-    // ANCHOR_END: offset
 }
+// ANCHOR_END: offset
 
 /// What one sample may use: the pixel's own generator, and a tally of the rays it traces.
 #[derive(Debug)]

@@ -36,8 +36,10 @@ impl<M> Sphere<M> {
             material,
         }
     }
+}
 
-    // ANCHOR: roots
+// ANCHOR: roots
+impl<M> Sphere<M> {
     /// The two ray parameters where the ray crosses the sphere, nearest first, if it does.
     ///
     /// Solved in the forms that keep their precision: the discriminant from the distance of the
@@ -64,8 +66,10 @@ impl<M> Sphere<M> {
         };
         Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
     }
-    // ANCHOR_END: roots
+}
+// ANCHOR_END: roots
 
+impl<M> Sphere<M> {
     /// The roots as the book computes them, kept to show where they fail: the discriminant
     /// b² − 4ac (which cancels catastrophically when the sphere is far or huge, misclassifying
     /// rays near its silhouette) and (−b ∓ √Δ)/2a (whose near root cancels when the ray starts

@@ -113,8 +113,8 @@ impl<S> Tracer<S> {
     }
 }
 
+// ANCHOR: ray_color
 impl<S: Scattering> Tracer<S> {
-    // ANCHOR: ray_color
     /// The colour seen along `ray` in `world`: follow it from surface to surface, multiplying in
     /// each material's attenuation, until it escapes, is absorbed, or runs out of bounces.
     ///
@@ -150,8 +150,10 @@ impl<S: Scattering> Tracer<S> {
         }
         Color::ZERO
     }
-    // ANCHOR_END: ray_color
+}
+// ANCHOR_END: ray_color
 
+impl<S: Scattering> Tracer<S> {
     /// The hit the acne guard allows, with the bound on its point's rounding (0 for t_min).
     #[inline]
     fn nearest_hit<'w, H>(&self, ray: &Ray, world: &'w H) -> Option<(HitRecord<'w, Material>, f64)>

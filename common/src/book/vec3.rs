@@ -39,16 +39,20 @@ impl Vec3 {
     pub const fn splat(v: f64) -> Vec3 {
         Vec3::new(v, v, v)
     }
+}
 
-    // ANCHOR: dot
+// ANCHOR: dot
+impl Vec3 {
     /// The dot product.
     #[inline]
     #[must_use]
     pub fn dot(self, other: Vec3) -> f64 {
         self.x * other.x + self.y * other.y + self.z * other.z
     }
-    // ANCHOR_END: dot
+}
+// ANCHOR_END: dot
 
+impl Vec3 {
     /// The cross product (right-handed).
     #[inline]
     #[must_use]
@@ -73,8 +77,10 @@ impl Vec3 {
     pub fn length(self) -> f64 {
         self.length_squared().sqrt()
     }
+}
 
-    // ANCHOR: normalize
+// ANCHOR: normalize
+impl Vec3 {
     /// The unit vector in the same direction (the book's `unit_vector`).
     ///
     /// The zero vector has no direction: the result is then NaN in every component; use
@@ -84,8 +90,10 @@ impl Vec3 {
     pub fn normalize(self) -> Vec3 {
         self / self.length()
     }
-    // ANCHOR_END: normalize
+}
+// ANCHOR_END: normalize
 
+impl Vec3 {
     /// The unit vector in the same direction, or `None` if the length is zero or not finite.
     #[inline]
     #[must_use]

@@ -139,20 +139,7 @@ impl Image {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn two_by_two() -> Image {
-        // Top row: red, green; bottom row: blue, white.
-        Image::from_pixels(
-            2,
-            2,
-            vec![
-                Color::new(1.0, 0.0, 0.0),
-                Color::new(0.0, 1.0, 0.0),
-                Color::new(0.0, 0.0, 1.0),
-                Color::new(1.0, 1.0, 1.0),
-            ],
-        )
-    }
+    use crate::book::image::tests::two_by_two;
 
     #[test]
     fn pfm_is_written_bottom_row_first() {
