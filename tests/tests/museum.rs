@@ -2,10 +2,15 @@
 //! program does with `--bug NAME`, beside the same chapter with `--fix NAME`; both are pinned by
 //! snapshots and the error the mistake makes is measured.
 //!
-//! Figures are at 100 × 50 pixels and 32 samples per pixel, seed 1 for both sides; the noise
-//! floor is the RMSE between the fix at seeds 1 and 2 (what sampling noise alone gives). Each is
-//! also given on 10 × 10 block means (10 × 5 blocks), where noise falls about tenfold and a
-//! systematic shift stays: the subtle mistakes are below the noise per pixel but not there.
+//! Figures are at 100 × 50 pixels and 32 samples per pixel. Both sides are pinned at seed 1; the
+//! error is measured between renders with independent random numbers, the bug at seed 1 against
+//! the fix at seed 2, and the noise floor the same way, the fix at seed 1 against the fix at
+//! seed 2 (what sampling noise alone gives). Comparing bug and fix at one seed would share their
+//! random numbers, cancel part of the noise and set the difference against a floor measured
+//! without that help. Each is also given on 10 × 10 block means (10 × 5 blocks), where noise
+//! falls about tenfold and a systematic shift stays: the subtle mistakes are below the noise per
+//! pixel but not there. RMSE is taken on the displayed (gamma-encoded) values, the bias on the
+//! linear ones.
 
 use clap::ValueEnum;
 use clap::{Args, Command, FromArgMatches};
@@ -73,9 +78,9 @@ fn flag(which: &str, bug: Bug) -> Vec<String> {
 
 /// What an exhibit measured.
 struct Measured {
-    /// RMSE bug vs fix, per pixel (displayed values).
+    /// RMSE of the bug at seed 1 against the fix at seed 2, per pixel (displayed values).
     error: f64,
-    /// RMSE of the fix against itself at another seed.
+    /// RMSE of the fix at seed 1 against the fix at seed 2: independent renders, like `error`.
     floor: f64,
     /// Both on 10 × 10 block means.
     block_error: f64,
@@ -111,35 +116,60 @@ fn measure(bug: Bug) -> Measured {
     let name = format!("{bug:?}");
     assert_snapshot!(format!("{name}_bug"), summary(&settings(1), &b, gb));
     assert_snapshot!(format!("{name}_fix"), summary(&settings(1), &f, gf));
-    let error = rmse(&b, gb, &f, gf);
-    let floor = rmse(&f2, gf, &f, gf);
+    // Each pair of renders is independent: the bug and the fix differ in seed as the two fixes do.
+    let error = rmse(&b, gb, &f2, gf);
+    let floor = rmse(&f, gf, &f2, gf);
     let bias = mean_color(&b) - mean_color(&f);
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
-    let block_error = rmse(&bb, gb, &fb, gf);
-    let block_floor = rmse(&f2b, gf, &fb, gf);
-    eprintln!(
-        "{name:>18}: RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise \
-         {block_floor:.4}); mean bug − fix ({:+.4}, {:+.4}, {:+.4}); the book is the {book_side}",
-        bias.x, bias.y, bias.z
-    );
-    Measured {
+    let block_error = rmse(&bb, gb, &f2b, gf);
+    let block_floor = rmse(&fb, gf, &f2b, gf);
+    let m = Measured {
         error,
         floor,
         block_error,
         block_floor,
         bias,
+    };
+    eprintln!("{name:>18}: {}; the book is the {book_side}", m.figures());
+    m
+}
+
+impl Measured {
+    /// The figures as the book's pages and the README quote them: a test pins each line, so a
+    /// change that moves one fails here before it leaves a page wrong.
+    fn figures(&self) -> String {
+        let Measured {
+            error,
+            floor,
+            block_error,
+            block_floor,
+            bias,
+        } = self;
+        format!(
+            "RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise {block_floor:.4}); \
+             mean bug − fix ({:+.4}, {:+.4}, {:+.4})",
+            bias.x, bias.y, bias.z
+        )
     }
 }
 
 #[test]
 fn acne() {
     let m = measure(Bug::Acne);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0413 (noise 0.0159); blocks 0.0340 (noise 0.0015); mean bug − fix (-0.0194, -0.0249, -0.0333)"
+    );
     assert!(m.error > m.floor && m.bias.x < 0.0, "self-hits darken");
 }
 
 #[test]
 fn no_gamma() {
     let m = measure(Bug::NoGamma);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1837 (noise 0.0159); blocks 0.1833 (noise 0.0015); mean bug − fix (+0.0000, +0.0000, +0.0000)"
+    );
     // The linear values are the same; only the file is darker (√c > c below 1).
     assert!(m.error > 10.0 * m.floor && m.bias == Color::ZERO);
 }
@@ -147,12 +177,29 @@ fn no_gamma() {
 #[test]
 fn cos3_diffuse() {
     let m = measure(Bug::Cos3Diffuse);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0225 (noise 0.0168); blocks 0.0118 (noise 0.0017); mean bug − fix (-0.0056, -0.0035, -0.0002)"
+    );
     assert!(m.block_error > m.block_floor);
+    // The lobe crowds towards the normal; under this sky, whose blue is 1 everywhere while red
+    // and green fall towards the zenith by 1/2 and 3/10 per unit of t, that darkens red and
+    // green in about the ratio 5 : 3 and leaves blue nearly alone.
+    let ratio = m.bias.x / m.bias.y;
+    assert!(
+        m.bias.x < 0.0 && (ratio - 5.0 / 3.0).abs() < 0.2,
+        "ratio {ratio}"
+    );
+    assert!(m.bias.z.abs() < m.bias.y.abs() / 10.0);
 }
 
 #[test]
 fn fuzz_absorbed() {
     let m = measure(Bug::FuzzAbsorbed);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0331 (noise 0.0262); blocks 0.0134 (noise 0.0026); mean bug − fix (-0.0112, -0.0096, -0.0027)"
+    );
     assert!(m.block_error > m.block_floor);
     assert!(
         m.bias.x < 0.0,
@@ -163,12 +210,20 @@ fn fuzz_absorbed() {
 #[test]
 fn glass_attenuation() {
     let m = measure(Bug::GlassAttenuation);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1901 (noise 0.0323); blocks 0.1559 (noise 0.0037); mean bug − fix (+0.0000, +0.0000, -0.1110)"
+    );
     assert!(m.error > m.floor && m.bias.z < 0.0 && m.bias.x == 0.0);
 }
 
 #[test]
 fn never_reflects() {
     let m = measure(Bug::NeverReflects);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1237 (noise 0.0323); blocks 0.0509 (noise 0.0037); mean bug − fix (-0.0202, -0.0262, -0.0164)"
+    );
     assert!(
         m.error > m.floor && m.bias.x < 0.0,
         "what should reflect is absorbed"
@@ -178,20 +233,28 @@ fn never_reflects() {
 #[test]
 fn leaving_schlick() {
     let m = measure(Bug::LeavingSchlick);
-    // Only rays leaving glass near its critical angle differ: a small change, below the noise
-    // at this count (`leaving_schlick_at_more_samples` shows it above).
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.0344 (noise 0.0338); blocks 0.0035 (noise 0.0032); mean bug − fix (+0.0006, +0.0006, +0.0009)"
+    );
+    // Only rays leaving glass near its critical angle differ: a small change, no more than the
+    // noise at this count (`leaving_schlick_at_more_samples` shows it above).
     assert!(m.error > 0.0);
 }
 
 #[test]
 fn defocus_from_centre() {
     let m = measure(Bug::DefocusFromCentre);
+    assert_eq!(
+        m.figures(),
+        "RMSE 0.1486 (noise 0.0310); blocks 0.1194 (noise 0.0036); mean bug − fix (+0.0060, +0.0118, -0.0108)"
+    );
     assert!(m.error > m.floor && m.block_error > m.block_floor);
 }
 
 #[test]
 fn leaving_schlick_at_more_samples() {
-    // At 32 samples the change hides in the noise; at 512 (about 6 s on 2 cores) it stands out
+    // At 32 samples the change is lost in the noise; at 512 (about 6 s on 2 cores) it stands out
     // per pixel and on block means.
     let bug = Bug::LeavingSchlick;
     let s = |seed| RenderSettings::new(100, 50).jittered(512).seed(seed);
@@ -199,10 +262,13 @@ fn leaving_schlick_at_more_samples() {
     let (f, _) = chapter(bug, &flag("fix", bug), &s(1));
     let (f2, _) = chapter(bug, &flag("fix", bug), &s(2));
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
-    let (e, n) = (rmse(&bb, g, &fb, g), rmse(&f2b, g, &fb, g));
-    let (error, floor) = (rmse(&b, g, &f, g), rmse(&f2, g, &f, g));
-    eprintln!(
-        "LeavingSchlick at 512 spp: RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})"
-    );
+    let (e, n) = (rmse(&bb, g, &f2b, g), rmse(&fb, g, &f2b, g));
+    let (error, floor) = (rmse(&b, g, &f2, g), rmse(&f, g, &f2, g));
+    let figures = format!("RMSE {error:.4} (noise {floor:.4}); blocks {e:.4} (noise {n:.4})");
+    eprintln!("LeavingSchlick at 512 spp: {figures}");
     assert!(error > floor && e > n);
+    assert_eq!(
+        figures,
+        "RMSE 0.0140 (noise 0.0080); blocks 0.0017 (noise 0.0007)"
+    );
 }
