@@ -1,5 +1,5 @@
-//! Bad input, end to end: each mistake is one line on stderr naming the flag, the value and what
-//! is allowed, exit status 2, nothing on stdout, and no file created or changed.
+//! Bad input, end to end: each mistake is one line on stderr in one pattern, `error: --flag VALUE:
+//! what is allowed`, exit status 2, nothing on stdout, and no file created or changed.
 
 use std::path::Path;
 use std::process::Command;
@@ -38,48 +38,13 @@ const SEED: &str = "a whole number from 0 to 18446744073709551615";
 const SHARD: &str = "INDEX from 0 to COUNT-1";
 
 const CASES: &[Case] = &[
-    case(
-        CH6,
-        &["--width", "0"],
-        true,
-        &["'--width <WIDTH>'", "'0'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--width", "-5"],
-        true,
-        &["'--width <WIDTH>'", "'-5'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--width", "abc"],
-        true,
-        &["'--width <WIDTH>'", "'abc'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--width", "70000"],
-        true,
-        &["'--width <WIDTH>'", "'70000'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--height", "0"],
-        true,
-        &["'--height <HEIGHT>'", "'0'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--height", "-1"],
-        true,
-        &["'--height <HEIGHT>'", "'-1'", SIDE],
-    ),
-    case(
-        CH6,
-        &["--height", "1e3"],
-        true,
-        &["'--height <HEIGHT>'", "'1e3'", SIDE],
-    ),
+    case(CH6, &["--width", "0"], true, &["--width 0: ", SIDE]),
+    case(CH6, &["--width", "-5"], true, &["--width -5: ", SIDE]),
+    case(CH6, &["--width", "abc"], true, &["--width abc: ", SIDE]),
+    case(CH6, &["--width", "70000"], true, &["--width 70000: ", SIDE]),
+    case(CH6, &["--height", "0"], true, &["--height 0: ", SIDE]),
+    case(CH6, &["--height", "-1"], true, &["--height -1: ", SIDE]),
+    case(CH6, &["--height", "1e3"], true, &["--height 1e3: ", SIDE]),
     case(
         CH6,
         &["--width", "65536", "--height", "65536"],
@@ -90,53 +55,38 @@ const CASES: &[Case] = &[
             "at most 67108864",
         ],
     ),
-    case(
-        CH6,
-        &["--samples", "0"],
-        true,
-        &["'--samples <SAMPLES>'", "'0'", SAMPLES],
-    ),
+    case(CH6, &["--samples", "0"], true, &["--samples 0: ", SAMPLES]),
     case(
         CH6,
         &["--samples", "-3"],
         true,
-        &["'--samples <SAMPLES>'", "'-3'", SAMPLES],
+        &["--samples -3: ", SAMPLES],
     ),
     case(
         CH6,
         &["--samples", "many"],
         true,
-        &["'--samples <SAMPLES>'", "'many'", SAMPLES],
+        &["--samples many: ", SAMPLES],
     ),
     case(
         CH6,
         &["-s", "16777217"],
         true,
-        &["'--samples <SAMPLES>'", "'16777217'", SAMPLES],
+        &["--samples 16777217: ", SAMPLES],
     ),
-    case(
-        CH6,
-        &["--seed", "abc"],
-        true,
-        &["'--seed <SEED>'", "'abc'", SEED],
-    ),
-    case(
-        CH6,
-        &["--seed", "-1"],
-        true,
-        &["'--seed <SEED>'", "'-1'", SEED],
-    ),
+    case(CH6, &["--seed", "abc"], true, &["--seed abc: ", SEED]),
+    case(CH6, &["--seed", "-1"], true, &["--seed -1: ", SEED]),
     case(
         CH6,
         &["--seed", "18446744073709551616"],
         true,
-        &["'--seed <SEED>'", "'18446744073709551616'", SEED],
+        &["--seed 18446744073709551616: ", SEED],
     ),
     case(
         CH6,
         &["--threads", "5000"],
         true,
-        &["'--threads <THREADS>'", "'5000'", "from 0 to 1024"],
+        &["--threads 5000: ", "from 0 to 1024"],
     ),
     case(
         CH6,
@@ -184,52 +134,49 @@ const CASES: &[Case] = &[
         &["-o", "/proc/weekend.png"],
         false,
         &[
-            "--output /proc/weekend.png",
-            "cannot write in directory /proc",
-            "writable",
+            "--output /proc/weekend.png: no file can be made in directory /proc",
+            "name a directory you can write to",
         ],
     ),
     case(
         CH6,
         &["-o", "adir.png"],
         false,
-        &["--output adir.png", "is a directory", "name a file"],
+        &[
+            "--output adir.png: is a directory",
+            "such as adir.png/image.png",
+        ],
     ),
     case(
         CH6,
         &["--bogus"],
         true,
-        &["'--bogus'", "--help lists the flags"],
+        &["--bogus: no such flag", "--help lists the flags"],
     ),
     case(
         CH6,
         &["--widht", "10"],
         true,
-        &["'--widht'", "did you mean '--width'"],
+        &["--widht: no such flag", "did you mean --width?"],
     ),
     case(
         CH6,
         &["stray"],
         true,
-        &["'stray'", "--help lists the flags"],
+        &["stray: unexpected argument", "--help lists the flags"],
     ),
-    case(
-        CH6,
-        &["--width"],
-        true,
-        &["'--width <WIDTH>'", "a value is required"],
-    ),
+    case(CH6, &["--width"], true, &["--width: needs a value", SIDE]),
     case(
         CH6,
         &["--shard", "4/4", "-o", "s.pfm"],
         false,
-        &["'--shard <K/N>'", "'4/4'", SHARD],
+        &["--shard 4/4: ", SHARD],
     ),
     case(
         CH6,
         &["--shard", "x/4", "-o", "s.pfm"],
         false,
-        &["'--shard <K/N>'", "'x/4'", SHARD],
+        &["--shard x/4: ", SHARD],
     ),
     // Conflicts: a shard is for merging, so it must keep the linear colour; a flag given twice.
     case(
@@ -237,8 +184,8 @@ const CASES: &[Case] = &[
         &["--shard", "1/4"],
         true,
         &[
-            "--shard 1/4",
-            "--output ending in .pfm",
+            "--shard 1/4: ",
+            "needs --output ending in .pfm",
             "not 'existing.ppm'",
         ],
     ),
@@ -246,65 +193,92 @@ const CASES: &[Case] = &[
         CH6,
         &["--shard", "1/4"],
         false,
-        &["--shard 1/4", "ending in .pfm", "not stdout"],
+        &["--shard 1/4: ", "ending in .pfm", "not stdout"],
     ),
     case(
         CH6,
         &["-o", "a.ppm", "-o", "b.ppm"],
         false,
-        &[
-            "'--output <PATH>'",
-            "cannot be used multiple times",
-            "give each flag once",
-        ],
+        &["--output: given more than once", "give each flag once"],
     ),
     case(
         "ch05-normals",
         &["--scene", "nope"],
         true,
-        &["'--scene <SCENE>'", "'nope'", "allowed: single, world"],
+        &["--scene nope: ", "expected one of single, world"],
     ),
     // Chapter 1 does not sample.
     case(
         "ch01-output-image",
         &["--samples", "10"],
         true,
-        &["'--samples'", "--help lists the flags"],
+        &[
+            "--samples: this chapter does not sample",
+            "chapters 6 to 12",
+        ],
     ),
     case(
         "ch07-diffuse",
         &["--diffuse", "cosine"],
         true,
-        &[
-            "'--diffuse <DIFFUSE>'",
-            "'cosine'",
-            "allowed: in-ball, lambertian",
-        ],
+        &["--diffuse cosine: ", "expected one of in-ball, lambertian"],
     ),
     case(
         "ch10-camera",
         &["--scene", "wide"],
         true,
-        &["'--scene <SCENE>'", "'wide'", "allowed: fov, look-at, zoom"],
+        &["--scene wide: ", "expected one of fov, look-at, zoom"],
     ),
     case(
         "ch12-cover",
         &["--scene-seed", "-1"],
         true,
-        &["'--scene-seed <SEED>'", "'-1'", SEED],
+        &["--scene-seed -1: ", SEED],
+    ),
+    case(
+        "ch12-cover",
+        &["--grid", "0"],
+        true,
+        &["--grid 0: ", "expected a whole number from 1 to 1000"],
+    ),
+    // The one side given keeps the chapter's 2:1 shape, so the other is too long.
+    case(
+        CH6,
+        &["--height", "40000"],
+        true,
+        &["--height 40000 (so --width 80000): ", "at most 67108864"],
+    ),
+    // Common slips, each with its hint.
+    case(
+        CH6,
+        &["out.png"],
+        false,
+        &["out.png: unexpected argument", "use -o out.png"],
+    ),
+    case(
+        CH6,
+        &["-o", "new/"],
+        false,
+        &["--output new/: names a directory", "such as new/image.png"],
+    ),
+    case(
+        "ch05-normals",
+        &["--seed", "3"],
+        true,
+        &["--seed: this chapter does not sample", "chapters 6 to 12"],
     ),
     // A mistake of another chapter's, and showing and fixing one at once.
     case(
         "ch07-diffuse",
         &["--bug", "fuzz-absorbed"],
         true,
-        &["'--bug <NAME>'", "'fuzz-absorbed'", "chapter 7 shows acne"],
+        &["--bug fuzz-absorbed: ", "chapter 7 shows acne"],
     ),
     case(
         "ch07-diffuse",
         &["--bug", "acne", "--fix", "acne"],
         true,
-        &["'--bug <NAME>'", "cannot be used with '--fix <NAME>'"],
+        &["--bug: cannot be used with --fix", "give one of them"],
     ),
 ];
 
@@ -332,8 +306,36 @@ fn refused(dir: &Path, bin: &str, args: &[&str], says: &[&str]) -> String {
     for part in says {
         assert!(stderr.contains(part), "{shown}: {stderr:?} lacks {part:?}");
     }
+    assert_one_voice(&stderr, args, &shown);
     assert!(files(dir) == before, "{shown}: changed the directory");
     stderr.trim_end().to_owned()
+}
+
+/// Every refusal says `error: SUBJECT: what is allowed`, where the subject is what the user got
+/// wrong: a flag as typed (`--width 0`, `--width`), an argument given (`out.png`), or a shard.
+fn assert_one_voice(stderr: &str, args: &[&str], shown: &str) {
+    let line = stderr
+        .trim_end()
+        .strip_prefix("error: ")
+        .unwrap_or_default();
+    let (subject, what) = line
+        .split_once(": ")
+        .unwrap_or_else(|| panic!("{shown}: no 'SUBJECT: ' in {stderr:?}"));
+    let first = subject.split(' ').next().unwrap_or_default();
+    let named = first.starts_with("--")
+        || args.contains(&first)
+        || args.iter().any(|a| subject == format!("shard {a}"))
+        || subject == "SHARD.pfm";
+    assert!(
+        named,
+        "{shown}: the subject {subject:?} is not what was given"
+    );
+    // Clap's own spellings (`'--width <PIXELS>'`, `invalid value`) are not the pattern.
+    assert!(
+        !subject.contains(['<', '\'']) && !line.contains("invalid value"),
+        "{shown}: {stderr:?}"
+    );
+    assert!(!what.is_empty(), "{shown}: says nothing after the subject");
 }
 
 fn scratch() -> tempfile::TempDir {
@@ -412,32 +414,29 @@ fn every_merge_mistake_is_one_line_and_touches_nothing() {
     let cases: &[(&[&str], &[&str])] = &[
         (
             &["a.pfm", "small.pfm"],
-            &["small.pfm is 6x4 but a.pfm is 8x4", "one size"],
+            &["shard small.pfm: is 6x4 but a.pfm is 8x4", "one size"],
         ),
         (
             &["a.pfm", "other.pfm"],
-            &["other.pfm renders 'ch07-diffuse", "one scene"],
+            &["shard other.pfm: renders 'ch07-diffuse", "one scene"],
         ),
         (
             &["a.pfm", "b.pfm", "a.pfm"],
-            &["a.pfm and a.pfm hold the same samples", "--shard"],
+            &["shard a.pfm: holds the same samples as a.pfm", "--shard"],
         ),
         (
             &["a.pfm", "bare.pfm"],
             &[
-                "bare.pfm: cannot read its record bare.pfm.meta",
+                "shard bare.pfm: cannot read its record bare.pfm.meta",
                 "--shard K/N",
             ],
         ),
         (
             &["existing.ppm"],
-            &["existing.ppm: not a PFM file", "PF or Pf"],
+            &["shard existing.ppm: not a PFM file", "PF or Pf"],
         ),
-        (&["a.pfm", "gone.pfm"], &["gone.pfm: cannot read"]),
-        (
-            &[],
-            &["required arguments were not provided", "<SHARD.pfm>"],
-        ),
+        (&["a.pfm", "gone.pfm"], &["shard gone.pfm: cannot read"]),
+        (&[], &["SHARD.pfm: required, and none was given"]),
     ];
     for (args, says) in cases {
         let mut args = args.to_vec();
@@ -449,7 +448,7 @@ fn every_merge_mistake_is_one_line_and_touches_nothing() {
         d,
         "merge",
         &["-o", "m.jpg", "a.pfm"],
-        &["--output m.jpg", "unknown extension"],
+        &["--output m.jpg: unknown extension"],
     );
     eprintln!("merge -o m.jpg a.pfm\n    {line}");
 }

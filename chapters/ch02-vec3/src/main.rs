@@ -10,15 +10,15 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    image: ImageArgs,
+    image: ImageArgs<{ SIZE.0 }, { SIZE.1 }>,
 }
 
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.image.open(SIZE)?;
+        let job = args.image.open()?;
         let rendered = render_gradient(&job.settings);
-        job.write(&rendered.image, Gamma::Linear)
+        job.write(&rendered, Gamma::Linear)
     })
 }
 // ANCHOR_END: main

@@ -10,7 +10,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    image: ImageArgs,
+    image: ImageArgs<{ SIZE.0 }, { SIZE.1 }>,
     /// Which of the chapter's images to draw.
     #[arg(long, value_enum, default_value_t = Scene::World)]
     scene: Scene,
@@ -19,9 +19,9 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.image.open(SIZE)?;
+        let job = args.image.open()?;
         let rendered = render_normals(args.scene, &job.settings);
-        job.write(&rendered.image, Gamma::Linear)
+        job.write(&rendered, Gamma::Linear)
     })
 }
 // ANCHOR_END: main

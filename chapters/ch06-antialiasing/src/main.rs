@@ -10,15 +10,15 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    render: RenderArgs,
+    render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
 }
 
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.render.open(SIZE, SAMPLES)?;
+        let job = args.render.open()?;
         let rendered = render_antialiased(&job.settings);
-        job.write(&rendered.image, Gamma::Linear)
+        job.write(&rendered, Gamma::Linear)
     })
 }
 // ANCHOR_END: main

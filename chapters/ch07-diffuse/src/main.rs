@@ -11,7 +11,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    render: RenderArgs,
+    render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
     /// How a bounce picks its direction: the book's point in the unit ball, or exact Lambertian
     /// (`--bug cos3-diffuse` and `--fix cos3-diffuse` choose it themselves).
     #[arg(long, value_enum, default_value_t = Diffuse::InBall)]
@@ -23,9 +23,9 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.render.open(SIZE, SAMPLES)?;
+        let job = args.render.open()?;
         let rendered = render_diffuse(args.diffuse, &job.settings, args.bug.exhibit);
-        job.write(&rendered.image, args.bug.gamma())
+        job.write(&rendered, args.bug.gamma())
     })
 }
 // ANCHOR_END: main

@@ -10,7 +10,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    render: RenderArgs,
+    render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
     #[command(flatten)]
     bug: BugArgs<9>,
 }
@@ -18,9 +18,9 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.render.open(SIZE, SAMPLES)?;
+        let job = args.render.open()?;
         let rendered = render_dielectric(&job.settings, args.bug.exhibit);
-        job.write(&rendered.image, args.bug.gamma())
+        job.write(&rendered, args.bug.gamma())
     })
 }
 // ANCHOR_END: main

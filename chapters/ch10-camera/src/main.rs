@@ -10,7 +10,7 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    render: RenderArgs,
+    render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
     /// Which of the chapter's images to draw.
     #[arg(long, value_enum, default_value_t = Scene::Zoom)]
     scene: Scene,
@@ -19,9 +19,9 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.render.open(SIZE, SAMPLES)?;
+        let job = args.render.open()?;
         let rendered = render_camera(args.scene, &job.settings);
-        job.write(&rendered.image, Gamma::Two)
+        job.write(&rendered, Gamma::Two)
     })
 }
 // ANCHOR_END: main

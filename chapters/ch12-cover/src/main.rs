@@ -11,13 +11,13 @@ use std::process::ExitCode;
 #[command(version)]
 struct Args {
     #[command(flatten)]
-    render: RenderArgs,
+    render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
     /// Lay the small spheres out from this seed instead of as the book's program does.
     #[arg(long, value_name = "SEED", value_parser = cli::parse_seed, allow_negative_numbers = true)]
     scene_seed: Option<u64>,
     /// Small spheres on an N × N grid (the book's is 22).
     #[arg(long, value_name = "N", default_value_t = BOOK_GRID,
-          value_parser = clap::value_parser!(i32).range(1..=1000))]
+          value_parser = cli::whole_number::<i32>(1, 1000))]
     grid: i32,
     /// How rays find what they hit; the image is the same either way.
     #[arg(long, value_enum, default_value_t = Accel::Bvh)]
@@ -27,11 +27,11 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
-        let job = args.render.open(SIZE, SAMPLES)?;
+        let job = args.render.open()?;
         let layout = args.scene_seed.map_or(Layout::Book, Layout::Seeded);
         let world = world_on_grid(layout, args.grid);
         let rendered = render_with(world, args.accel, &job.settings);
-        job.write(&rendered.image, Gamma::Two)
+        job.write(&rendered, Gamma::Two)
     })
 }
 // ANCHOR_END: main

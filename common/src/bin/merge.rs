@@ -5,6 +5,7 @@
 use common::plumbing::cli;
 use common::plumbing::error::Error;
 use common::plumbing::output::Output;
+use common::plumbing::render::thousands;
 use common::shards::merge::{merge, read_input};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -13,9 +14,12 @@ use std::process::ExitCode;
 #[derive(clap::Parser)]
 #[command(name = "merge", version)]
 struct Args {
-    /// Write the merged image here instead of stdout: .ppm, .png, or .pfm (which merges again).
+    /// Write the merged image here: .ppm, .png, .pfm (which merges again), or - for stdout.
     #[arg(short, long, value_name = "PATH")]
     output: Option<PathBuf>,
+    /// Print nothing but errors: no statistics line.
+    #[arg(short, long)]
+    quiet: bool,
     /// The shards: .pfm files, each with the .pfm.meta record written beside it.
     #[arg(value_name = "SHARD.pfm", required = true)]
     shards: Vec<PathBuf>,
@@ -34,14 +38,18 @@ fn run(args: &Args) -> Result<(), Error> {
         .collect::<Result<Vec<_>, _>>()
         .map_err(Error::Usage)?;
     let (image, record) = merge(inputs).map_err(Error::Usage)?;
-    let s = &record.provenance;
-    eprintln!(
-        "merged {} shards of {}: {}x{}, {} samples per pixel",
+    let wrote = format!(
+        "wrote {}: merged {} shards of {}: {}x{}, {} spp",
+        output.name(),
         args.shards.len(),
         record.command,
         image.width(),
         image.height(),
-        s.samples
+        thousands(record.provenance.samples)
     );
-    output.write(&image, record.gamma, Some(&record))
+    output.write(&image, record.gamma, Some(&record))?;
+    if !args.quiet {
+        eprintln!("{wrote}");
+    }
+    Ok(())
 }

@@ -4,17 +4,20 @@
 //! exit status 2, before any work is done. SIGINT or SIGTERM stop a render cleanly (status 130
 //! or 143); see `interrupt` and `output`.
 
-use crate::book::image::{Gamma, Image};
+use crate::book::image::Gamma;
 use crate::book::sampling::Sampling;
 use crate::plumbing::error::Error;
+use crate::plumbing::format::Format;
 use crate::plumbing::interrupt;
 use crate::plumbing::output::Output;
-use crate::plumbing::render::RenderSettings;
+use crate::plumbing::render::{RenderSettings, Rendered, stats_line};
 use crate::shards::shard::{Record, Shard};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
-use clap::{ArgAction, ArgMatches, Parser};
+use clap::{Arg, ArgAction, ArgMatches, Command, Parser, value_parser};
+use clap_complete::Shell;
 use std::ffi::OsString;
-use std::path::PathBuf;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::OnceLock;
 
@@ -25,28 +28,38 @@ pub const MAX_PIXELS: u64 = 1 << 26;
 /// The most samples per pixel accepted.
 pub const MAX_SAMPLES: u32 = 1 << 24;
 
-/// The flags of every chapter: where the image goes, its size, and the threads.
+/// The flags of every chapter: where the image goes, its size, the threads and the reports; `W`
+/// × `H` is the chapter's size, which `--help` shows.
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct ImageArgs {
-    /// Write the image here instead of stdout; .ppm (the book's P3), .png, or .pfm (linear floats).
+pub struct ImageArgs<const W: u32, const H: u32> {
+    /// Write the image here: .ppm (the book's P3), .png, .pfm (linear floats), or - for stdout.
     #[arg(short, long, value_name = "PATH")]
     pub output: Option<PathBuf>,
-    /// Image width in pixels [default: the chapter's].
-    #[arg(long, value_parser = parse_side, allow_negative_numbers = true)]
+    /// Image width in pixels.
+    #[arg(long, value_name = "PIXELS", value_parser = parse_side, allow_negative_numbers = true,
+          help = format!("Image width in pixels [default: {W}; with --height alone, the width \
+                          that keeps the {W}x{H} shape]"))]
     pub width: Option<u32>,
-    /// Image height in pixels [default: the chapter's].
-    #[arg(long, value_parser = parse_side, allow_negative_numbers = true)]
+    /// Image height in pixels.
+    #[arg(long, value_name = "PIXELS", value_parser = parse_side, allow_negative_numbers = true,
+          help = format!("Image height in pixels [default: {H}; with --width alone, the height \
+                          that keeps the {W}x{H} shape]"))]
     pub height: Option<u32>,
     /// Worker threads; 0 uses every core. The image is the same whatever the count.
     #[arg(long, default_value_t = 0, value_parser = parse_threads, allow_negative_numbers = true)]
     pub threads: usize,
+    /// Print nothing but errors: no progress bar, no statistics line.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
-/// The flags of chapters that sample: how many samples, and the seed of their noise.
+/// The flags of chapters that sample: how many samples, and the seed of their noise; `S` is the
+/// chapter's samples per pixel, which `--help` shows.
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct NoiseArgs {
-    /// Samples per pixel [default: the chapter's].
-    #[arg(short, long, value_parser = parse_samples, allow_negative_numbers = true)]
+pub struct NoiseArgs<const S: u32> {
+    /// Samples per pixel.
+    #[arg(short, long, value_parser = parse_samples, allow_negative_numbers = true,
+          help = format!("Samples per pixel [default: {S}]"))]
     pub samples: Option<u32>,
     /// Seed of the sampling noise; the same seed gives the same image.
     #[arg(long, default_value_t = 0, value_parser = parse_seed, allow_negative_numbers = true)]
@@ -54,6 +67,18 @@ pub struct NoiseArgs {
     /// Render shard K of N (e.g. 3/8) to a .pfm with its own random stream; `merge` averages them.
     #[arg(long, value_name = "K/N", value_parser = Shard::parse, allow_negative_numbers = true)]
     pub shard: Option<Shard>,
+}
+
+/// A parser of whole numbers from `lo` to `hi`, refusing anything else in the words every range
+/// flag uses (`expected a whole number from 1 to 1000`).
+pub fn whole_number<T: TryFrom<u64>>(
+    lo: u64,
+    hi: u64,
+) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static {
+    move |s| {
+        parse_bounded(s, lo, hi)
+            .and_then(|n| T::try_from(n).map_err(|_| format!("{n} does not fit")))
+    }
 }
 
 fn parse_bounded(s: &str, lo: u64, hi: u64) -> Result<u64, String> {
@@ -81,8 +106,17 @@ pub fn parse_seed(s: &str) -> Result<u64, String> {
 }
 
 /// Flags that do not change the picture, or that a merge checks itself: left out of the command.
-const NOT_PICTURE: [&str; 7] = [
-    "output", "width", "height", "threads", "samples", "seed", "shard",
+const NOT_PICTURE: [&str; 10] = [
+    "output",
+    "width",
+    "height",
+    "threads",
+    "quiet",
+    "samples",
+    "seed",
+    "shard",
+    "completions",
+    "man",
 ];
 
 static COMMAND: OnceLock<String> = OnceLock::new();
@@ -121,22 +155,44 @@ where
     match try_parse_from(args) {
         Ok(parsed) => parsed,
         Err(line) => {
-            eprintln!("{line}");
+            eprintln!("{}", paint(&line));
             std::process::exit(2);
         }
     }
 }
 
+/// `A`'s command with the flags every program has besides its own: `--completions` and `--man`.
+#[must_use]
+pub fn command_of_args<A: Parser>() -> Command {
+    A::command()
+        .arg(
+            Arg::new("completions")
+                .long("completions")
+                .value_name("SHELL")
+                .value_parser(value_parser!(Shell))
+                .exclusive(true)
+                .help("Print this program's completions for SHELL and exit"),
+        )
+        .arg(
+            Arg::new("man")
+                .long("man")
+                .action(ArgAction::SetTrue)
+                .exclusive(true)
+                .help("Print this program's man page (roff) and exit"),
+        )
+}
+
 /// Parses arguments into `A` and its [`command`], or the one error line to print.
-/// `--help` and `--version` print and exit 0 here.
+/// `--help`, `--version`, `--completions` and `--man` print and exit 0 here.
 pub fn try_parse_from<A, I, T>(args: I) -> Result<(A, String), String>
 where
     A: Parser,
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let mut cmd = A::command();
+    let mut cmd = command_of_args::<A>();
     let parsed = cmd.try_get_matches_from_mut(args).and_then(|m| {
+        print_extras(&cmd, &m);
         // Read before `from_arg_matches` takes the values out.
         let checked = check_conflicts(&m).map(|()| command_of(&cmd, &m));
         A::from_arg_matches(&m).map(|a| checked.map(|command| (a, command)))
@@ -144,40 +200,172 @@ where
     match parsed {
         Ok(checked) => checked,
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version: print, exit 0
-        Err(e) => Err(one_line(&e.format(&mut cmd))),
+        Err(e) => {
+            let e = e.format(&mut cmd);
+            Err(one_line(&cmd, &e))
+        }
     }
 }
 
-/// Clap's first line, with what its later lines add (the allowed values, a likely spelling).
-fn one_line(e: &clap::Error) -> String {
-    let rendered = e.render().to_string();
-    let mut line = rendered
-        .lines()
-        .next()
-        .unwrap_or("error: bad arguments")
-        .trim_end()
-        .to_owned();
-    if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
-        && !values.is_empty()
-    {
-        line += &format!("; allowed: {}", values.join(", "));
+/// Prints the completions or the man page and exits 0, if either was asked for.
+fn print_extras(cmd: &Command, m: &ArgMatches) {
+    let mut out = std::io::stdout().lock();
+    let name = cmd.get_name().to_owned();
+    let written = if let Ok(Some(shell)) = m.try_get_one::<Shell>("completions") {
+        clap_complete::generate(*shell, &mut cmd.clone(), name, &mut out);
+        Ok(())
+    } else if m.try_get_one::<bool>("man").ok().flatten() == Some(&true) {
+        clap_mangen::Man::new(cmd.clone()).render(&mut out)
+    } else {
+        return;
+    };
+    let status = match written.and_then(|()| out.flush()) {
+        Ok(()) => 0,
+        // A reader that stopped early (`| head`) is not a failure of ours.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
+        Err(e) => {
+            eprintln!("{}", paint(&format!("error: writing to stdout: {e}")));
+            1
+        }
+    };
+    std::process::exit(status);
+}
+
+/// `line` with its leading `error:` in bold red when stderr is a terminal and `NO_COLOR` is not
+/// set, as clap's own messages are; plain otherwise.
+#[must_use]
+pub fn paint(line: &str) -> String {
+    let no_color = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
+    match line.strip_prefix("error:") {
+        Some(rest) if !no_color && std::io::stderr().is_terminal() => {
+            format!("\x1b[1;31merror:\x1b[0m{rest}")
+        }
+        _ => line.to_owned(),
     }
-    if let Some(ContextValue::String(arg)) = e.get(ContextKind::SuggestedArg) {
-        line += &format!("; did you mean '{arg}'?");
-    }
-    match e.kind() {
-        ErrorKind::MissingRequiredArgument => {
-            if let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg) {
-                line += &format!(" {}", missing.join(", "));
+}
+
+/// The flags only chapters that sample take.
+const SAMPLING: [&str; 4] = ["--samples", "-s", "--seed", "--shard"];
+
+/// A clap error as one line in the pattern of every refusal, `error: --flag VALUE: what is
+/// allowed`, with a hint where the mistake is a common one.
+fn one_line(cmd: &Command, e: &clap::Error) -> String {
+    let string = |kind| match e.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        _ => None,
+    };
+    // Clap names a flag as `--width <PIXELS>`: the flag is the first word.
+    let flag = string(ContextKind::InvalidArg)
+        .map(|a| a.split(' ').next().unwrap_or_default().to_owned())
+        .unwrap_or_default();
+    let value = string(ContextKind::InvalidValue).unwrap_or_default();
+    let shown = if value.is_empty() || value.contains(char::is_whitespace) {
+        format!("'{value}'")
+    } else {
+        value.clone()
+    };
+    let arg = cmd
+        .get_arguments()
+        .find(|a| a.get_long().is_some_and(|l| flag == format!("--{l}")));
+    let line = match e.kind() {
+        ErrorKind::ValueValidation => {
+            let why = std::error::Error::source(e).map_or_else(String::new, ToString::to_string);
+            format!("{flag} {shown}: {why}")
+        }
+        ErrorKind::InvalidValue if value.is_empty() => {
+            format!(
+                "{flag}: needs a value{}",
+                arg.map_or_else(String::new, allowed)
+            )
+        }
+        ErrorKind::InvalidValue => {
+            let mut line = format!("{flag} {shown}: ");
+            match e.get(ContextKind::ValidValue) {
+                Some(ContextValue::Strings(values)) => {
+                    line += &format!("expected one of {}", values.join(", "));
+                }
+                _ => line += "not allowed",
+            }
+            if let Some(ContextValue::String(v)) = e.get(ContextKind::SuggestedValue) {
+                line += &format!("; did you mean {v}?");
+            }
+            line
+        }
+        ErrorKind::UnknownArgument if SAMPLING.contains(&flag.as_str()) => format!(
+            "{flag}: this chapter does not sample (it takes one at each pixel's corner); \
+             --samples, --seed and --shard are for chapters 6 to 12"
+        ),
+        ErrorKind::UnknownArgument if !flag.starts_with('-') => {
+            let is_image = Path::new(&flag)
+                .extension()
+                .and_then(|x| x.to_str())
+                .and_then(Format::from_extension)
+                .is_some();
+            if is_image {
+                format!("{flag}: unexpected argument; to write the image there, use -o {flag}")
+            } else {
+                format!("{flag}: unexpected argument; --help lists the flags this program takes")
             }
         }
-        ErrorKind::UnknownArgument if e.get(ContextKind::SuggestedArg).is_none() => {
-            line += "; --help lists the flags this program takes";
+        ErrorKind::UnknownArgument => match string(ContextKind::SuggestedArg) {
+            Some(s) => format!("{flag}: no such flag; did you mean {s}?"),
+            None => format!("{flag}: no such flag; --help lists the flags this program takes"),
+        },
+        ErrorKind::ArgumentConflict => {
+            let prior = string(ContextKind::PriorArg)
+                .map(|a| a.split(' ').next().unwrap_or_default().to_owned())
+                .unwrap_or_default();
+            if prior == flag || prior.is_empty() {
+                format!("{flag}: given more than once; give each flag once")
+            } else {
+                format!("{flag}: cannot be used with {prior}; give one of them")
+            }
         }
-        ErrorKind::ArgumentConflict => line += "; give each flag once",
-        _ => {}
+        ErrorKind::MissingRequiredArgument => match e.get(ContextKind::InvalidArg) {
+            Some(ContextValue::Strings(missing)) => {
+                let names: Vec<&str> = missing
+                    .iter()
+                    .map(|m| m.trim_matches(['<', '>', '.']))
+                    .collect();
+                format!("{}: required, and none was given", names.join(", "))
+            }
+            _ => "a required argument was not given".to_owned(),
+        },
+        _ => {
+            let rendered = e.render().to_string();
+            let first = rendered
+                .lines()
+                .next()
+                .unwrap_or("bad arguments")
+                .trim_end();
+            first.strip_prefix("error: ").unwrap_or(first).to_owned()
+        }
+    };
+    format!("error: {line}")
+}
+
+/// What `arg` takes, after a `; `: its possible values, or what its parser says of no value.
+fn allowed(arg: &Arg) -> String {
+    let values: Vec<String> = arg
+        .get_possible_values()
+        .iter()
+        .map(|v| v.get_name().to_owned())
+        .collect();
+    if !values.is_empty() {
+        return format!("; expected one of {}", values.join(", "));
     }
-    line
+    // Every parser of ours refuses an empty value by saying what it expects.
+    let Some(long) = arg.get_long() else {
+        return String::new();
+    };
+    let probe = Command::new("probe").no_binary_name(true).arg(arg.clone());
+    match probe.try_get_matches_from([format!("--{long}=")]) {
+        Err(e) => match std::error::Error::source(&e) {
+            Some(why) => format!("; {why}"),
+            None => String::new(),
+        },
+        Ok(_) => String::new(),
+    }
 }
 
 /// Flags that are each fine but not together.
@@ -192,10 +380,13 @@ fn check_conflicts(m: &ArgMatches) -> Result<(), String> {
     if is_pfm {
         return Ok(());
     }
-    let given = output.map_or("stdout".to_owned(), |p| format!("'{}'", p.display()));
+    let given = match output {
+        Some(p) if p != Path::new("-") => format!("'{}'", p.display()),
+        _ => "stdout".to_owned(),
+    };
     Err(format!(
-        "error: --shard {shard} writes the linear colour for `merge`: it needs --output \
-         ending in .pfm, not {given}"
+        "error: --shard {shard}: needs --output ending in .pfm (a shard keeps the linear colour \
+         for `merge`), not {given}"
     ))
 }
 
@@ -226,7 +417,7 @@ pub fn exit(result: Result<(), Error>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("{e}");
+            eprintln!("{}", paint(&e.to_string()));
             ExitCode::from(match e {
                 Error::Usage(_) => 2,
                 Error::Failed(_) => 1,
@@ -237,15 +428,16 @@ pub fn exit(result: Result<(), Error>) -> ExitCode {
     }
 }
 
-/// The flags of chapters that sample: the image's, and the noise's.
+/// The flags of chapters that sample: the image's, and the noise's; the chapter's size is `W`
+/// × `H` and its samples per pixel `S`.
 #[derive(clap::Args, Clone, Debug, Default)]
-pub struct RenderArgs {
-    /// Where the image goes, its size, and the threads.
+pub struct RenderArgs<const W: u32, const H: u32, const S: u32> {
+    /// Where the image goes, its size, the threads and the reports.
     #[command(flatten)]
-    pub image: ImageArgs,
+    pub image: ImageArgs<W, H>,
     /// The samples, the seed and the shard.
     #[command(flatten)]
-    pub noise: NoiseArgs,
+    pub noise: NoiseArgs<S>,
 }
 
 /// A render the flags asked for: its settings, and where its image goes (checked and reserved
@@ -258,52 +450,84 @@ pub struct Job {
 }
 
 impl Job {
-    /// Writes the image with `gamma`; a `.pfm` of a sampled render gets its [`Record`] beside it,
-    /// naming this program and the flags that changed its picture.
-    pub fn write(self, image: &Image, gamma: Gamma) -> Result<(), Error> {
+    /// Writes the rendered image with `gamma`, then (unless `--quiet`) the line saying where it
+    /// went and what the render measured. A `.pfm` of a sampled render gets its [`Record`]
+    /// beside it, naming this program and the flags that changed its picture.
+    pub fn write(self, rendered: &Rendered, gamma: Gamma) -> Result<(), Error> {
         let record = self.settings.provenance().map(|provenance| Record {
             command: command(),
             gamma,
             provenance,
         });
-        self.output.write(image, gamma, record.as_ref())
+        let wrote = format!(
+            "wrote {}: {}",
+            self.output.name(),
+            stats_line(&self.settings, &rendered.stats)
+        );
+        self.output.write(&rendered.image, gamma, record.as_ref())?;
+        if self.settings.report {
+            eprintln!("{wrote}");
+        }
+        Ok(())
     }
 }
 
-impl ImageArgs {
-    /// The job these flags ask for, with the chapter's `size` (width, height) unless a flag says
-    /// otherwise: one sample at each pixel corner, as chapters 1 to 5 take.
-    pub fn open(&self, size: (u32, u32)) -> Result<Job, Error> {
-        let settings = self.settings(size.0, size.1)?;
+impl<const W: u32, const H: u32> ImageArgs<W, H> {
+    /// The job these flags ask for, at the chapter's size unless a flag says otherwise: one
+    /// sample at each pixel corner, as chapters 1 to 5 take.
+    pub fn open(&self) -> Result<Job, Error> {
+        let settings = self.settings()?;
         let output = Output::reserve(self.output.as_deref(), "--output")?;
         Ok(Job { settings, output })
     }
 
-    /// The render settings at the given size, or the chapter's own when no flag says otherwise.
-    fn settings(&self, width: u32, height: u32) -> Result<RenderSettings, Error> {
-        let (w, h) = (self.width.unwrap_or(width), self.height.unwrap_or(height));
+    /// The size asked for: both sides as given, or the one given and the other keeping the
+    /// chapter's shape (`--width 300` on a 1200x800 chapter is 300x200), or the chapter's.
+    #[must_use]
+    pub fn size(&self) -> (u32, u32) {
+        // Rounded to the nearest pixel, and never below one.
+        let keep = |given: u32, from: u32, to: u32| {
+            let scaled = (u64::from(given) * u64::from(to) + u64::from(from) / 2) / u64::from(from);
+            u32::try_from(scaled.max(1)).unwrap_or(u32::MAX)
+        };
+        match (self.width, self.height) {
+            (Some(w), Some(h)) => (w, h),
+            (Some(w), None) => (w, keep(w, W, H)),
+            (None, Some(h)) => (keep(h, H, W), h),
+            (None, None) => (W, H),
+        }
+    }
+
+    /// The render settings at the size asked for.
+    fn settings(&self) -> Result<RenderSettings, Error> {
+        let (w, h) = self.size();
         let pixels = u64::from(w) * u64::from(h);
-        if pixels > MAX_PIXELS {
+        if pixels > MAX_PIXELS || w > MAX_SIDE || h > MAX_SIDE {
+            let given = match (self.width, self.height) {
+                (Some(_), Some(_)) => format!("--width {w} --height {h}"),
+                (Some(_), None) => format!("--width {w} (so --height {h})"),
+                _ => format!("--height {h} (so --width {w})"),
+            };
             return Err(Error::Usage(format!(
-                "--width {w} --height {h}: {pixels} pixels would not fit in memory; \
-                 at most {MAX_PIXELS} are allowed"
+                "{given}: {pixels} pixels would not fit in memory; at most {MAX_PIXELS} are \
+                 allowed, and {MAX_SIDE} a side"
             )));
         }
         let mut settings = RenderSettings::new(w, h).threads(self.threads);
-        settings.report = true;
+        settings.report = !self.quiet;
         settings.interrupt = interrupt::installed();
         Ok(settings)
     }
 }
 
-impl RenderArgs {
-    /// The job these flags ask for, with the chapter's `size` and `samples` per pixel unless a
-    /// flag says otherwise: jittered samples from `--seed`'s stream (or the shard's).
-    pub fn open(&self, size: (u32, u32), samples: u32) -> Result<Job, Error> {
-        let mut job = self.image.open(size)?;
+impl<const W: u32, const H: u32, const S: u32> RenderArgs<W, H, S> {
+    /// The job these flags ask for, at the chapter's size and samples per pixel unless a flag
+    /// says otherwise: jittered samples from `--seed`'s stream (or the shard's).
+    pub fn open(&self) -> Result<Job, Error> {
+        let mut job = self.image.open()?;
         let noise = &self.noise;
         job.settings.sampling = Sampling::Jittered {
-            samples: noise.samples.unwrap_or(samples),
+            samples: noise.samples.unwrap_or(S),
         };
         job.settings.seed = noise.seed;
         job.settings.shard = noise.shard;

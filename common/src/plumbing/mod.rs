@@ -6,4 +6,5 @@ pub mod error;
 pub mod format;
 pub mod interrupt;
 pub mod output;
+pub mod progress;
 pub mod render;

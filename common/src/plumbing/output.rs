@@ -9,7 +9,7 @@ use crate::plumbing::error::Error;
 use crate::plumbing::format::Format;
 use crate::plumbing::interrupt::{self, Interrupt};
 use crate::shards::shard::{Record, record_path};
-use std::io::{self, Write};
+use std::io::{self, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 /// Where a finished image goes.
@@ -46,25 +46,41 @@ fn temp_beside(path: &Path, dir: &Path) -> io::Result<tempfile::NamedTempFile> {
 }
 
 impl Output {
-    /// Checks `path` (stdout if none) before any work is done, and reserves a temporary file
-    /// beside it; `flag` is the `--output` spelling named in errors.
+    /// Checks `path` before any work is done, and reserves a temporary file beside it; `flag` is
+    /// the `--output` spelling named in errors. `-` is stdout; no path is stdout too, unless
+    /// stdout is a terminal, which would scroll thousands of numbers past the user.
     pub fn reserve(path: Option<&Path>, flag: &str) -> Result<Output, Error> {
         let interrupt = interrupt::installed();
-        let Some(path) = path else {
-            return Ok(Output {
-                target: Target::Stdout,
-                interrupt,
-            });
+        let stdout = Output {
+            target: Target::Stdout,
+            interrupt: interrupt.clone(),
         };
+        let Some(path) = path else {
+            if io::stdout().is_terminal() {
+                return Err(Error::Usage(
+                    "stdout is a terminal: add > image.ppm, or -o image.png".into(),
+                ));
+            }
+            return Ok(stdout);
+        };
+        if path == Path::new("-") {
+            return Ok(stdout);
+        }
         let bad = |why: String| Error::Usage(format!("{flag} {}: {why}", path.display()));
+        let names_dir = path.as_os_str().to_string_lossy().ends_with('/');
+        if path.is_dir() || names_dir {
+            let example = path.join("image.png");
+            let what = if path.is_dir() { "is" } else { "names" };
+            return Err(bad(format!(
+                "{what} a directory; name a file, such as {}",
+                example.display()
+            )));
+        }
         let format = path
             .extension()
             .and_then(|e| e.to_str())
             .and_then(Format::from_extension)
             .ok_or_else(|| bad("unknown extension; use .ppm, .png or .pfm".into()))?;
-        if path.is_dir() {
-            return Err(bad("is a directory; name a file".into()));
-        }
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
@@ -78,11 +94,15 @@ impl Output {
             return Err(bad(format!("directory {} {what}", dir.display())));
         }
         let temp = temp_beside(path, dir).map_err(|e| {
-            // tempfile wraps the OS error with the temporary name; the directory is what matters.
-            let shown = e.to_string();
-            let os = shown.split(" at path ").next().unwrap_or_default();
+            // One reason: the OS's words for a directory that exists but takes no new file
+            // (ENOENT from /proc, say) would only mislead.
+            let why = match e.kind() {
+                io::ErrorKind::PermissionDenied => "you may not write in directory",
+                io::ErrorKind::ReadOnlyFilesystem => "read-only file system in directory",
+                _ => "no file can be made in directory",
+            };
             bad(format!(
-                "cannot write in directory {}: {os}; name a writable directory",
+                "{why} {}; name a directory you can write to",
                 dir.display()
             ))
         })?;
@@ -94,6 +114,15 @@ impl Output {
             },
             interrupt,
         })
+    }
+
+    /// Where the image goes, as the `wrote` line names it: the path, or `stdout`.
+    #[must_use]
+    pub fn name(&self) -> String {
+        match &self.target {
+            Target::Stdout => "stdout".to_owned(),
+            Target::File { path, .. } => path.display().to_string(),
+        }
     }
 
     /// Writes the image; a file appears at its path complete or not at all. A `.pfm` gets

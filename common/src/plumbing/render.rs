@@ -1,6 +1,6 @@
-//! Beyond the book: the loop that runs a render, every row in parallel on a thread pool, with a
-//! progress bar, interrupt polling and a line of statistics; each pixel's colour is chapter 6's
-//! [`pixel_color`].
+//! Beyond the book: the loop that runs a render, rows in parallel on a thread pool, with a
+//! progress bar, interrupt polling and the statistics its `wrote` line reports; each pixel's
+//! colour is chapter 6's [`pixel_color`].
 //!
 //! Each pixel draws from its own generator, seeded from the image's seed and the pixel's index,
 //! so the image does not depend on how rows are shared between threads.
@@ -10,10 +10,11 @@ use crate::book::random::pixel_rng;
 use crate::book::sampling::{Sampler, Sampling, pixel_color};
 use crate::book::vec3::Color;
 use crate::plumbing::interrupt::Interrupt;
+use crate::plumbing::progress::{progress_bar, row_order};
 use crate::shards::shard::{Provenance, Shard, shard_seed};
-use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 use std::io::IsTerminal;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 /// What to render: the size, the sampling, the seed and the threads.
@@ -29,7 +30,8 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Worker threads; 0 means one per core.
     pub threads: usize,
-    /// Whether to draw a progress bar (on a terminal only) and print a statistics line on stderr.
+    /// Whether to draw a progress bar (on a terminal only); `cli::Job::write` also prints its
+    /// statistics line only if this is set.
     pub report: bool,
     /// The shard this render is, if it is one: its samples come from a stream of its own.
     pub shard: Option<Shard>,
@@ -155,22 +157,36 @@ where
         .num_threads(settings.threads)
         .build()
         .expect("a rayon thread pool");
-    let progress = progress_bar(settings);
+    let progress = progress_bar(
+        settings.height,
+        settings.report && std::io::stderr().is_terminal(),
+    );
     let start = Instant::now();
     let mut pixels = vec![Color::ZERO; nx * ny];
-    let (rays, non_finite) = pool.install(|| {
-        pixels
-            .par_chunks_mut(nx)
-            .enumerate()
-            .map(|(row, out)| {
-                // Rows are stored top first; the book counts j from the bottom.
-                let j = (ny - 1 - row) as u32;
-                let counts = render_row(settings, j, out, &sample);
-                progress.inc(1);
-                counts
-            })
-            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1))
+    // Each thread takes the next row of `order` until none is left: the rows done at any moment
+    // spread over the image, so the bar's estimate holds (see `progress`). Each row is locked
+    // once, by the one thread that renders it.
+    let order = row_order(settings.height);
+    let rows: Vec<Mutex<&mut [Color]>> = pixels.chunks_mut(nx).map(Mutex::new).collect();
+    let next = AtomicUsize::new(0);
+    let counts = pool.broadcast(|_| {
+        let mut counts = (0, 0);
+        while let Some(&row) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
+            let mut out = rows[row as usize]
+                .lock()
+                .expect("a row no other thread holds");
+            // Rows are stored top first; the book counts j from the bottom.
+            let j = settings.height - 1 - row;
+            let (rays, non_finite) = render_row(settings, j, &mut out, &sample);
+            counts = (counts.0 + rays, counts.1 + non_finite);
+            progress.inc(1);
+        }
+        counts
     });
+    drop(rows);
+    let (rays, non_finite) = counts
+        .into_iter()
+        .fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
     let interrupted = settings
         .interrupt
         .as_ref()
@@ -182,10 +198,6 @@ where
         interrupted,
     };
     progress.finish_and_clear();
-    // An interrupted render's one line is the error its writer reports, not statistics.
-    if settings.report && !interrupted {
-        eprintln!("{}", stats_line(settings, &stats));
-    }
     Rendered {
         image: Image::from_pixels(settings.width, settings.height, pixels),
         stats,
@@ -245,41 +257,53 @@ where
     (rays, non_finite)
 }
 
-fn progress_bar(settings: &RenderSettings) -> ProgressBar {
-    if !settings.report || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(u64::from(settings.height));
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} rows, eta {eta}")
-            .expect("a valid progress template")
-            .progress_chars("=> "),
-    );
-    bar
-}
-
-/// The one line of statistics a render ends with.
+/// The statistics of a finished render, as its `wrote` line ends (see `cli::Job::write`):
+/// `1200x800, 10 spp, seed 0: 3.031 s, 25 246 183 rays, 8.33 Mrays/s`. Unsampled renders say
+/// so instead of the samples and seed, renders that trace nothing leave out the rays, and the
+/// non-finite samples left out are counted only if there are any.
 #[must_use]
 pub fn stats_line(settings: &RenderSettings, stats: &RenderStats) -> String {
-    let mut line = format!(
-        "{}x{}, {} spp, seed {}: {:.3} s, {} rays, {:.2} Mrays/s",
-        settings.width,
-        settings.height,
-        settings.sampling.samples(),
-        settings.seed,
-        stats.elapsed.as_secs_f64(),
-        stats.rays,
-        stats.mrays_per_second(),
-    );
+    let mut line = format!("{}x{}", settings.width, settings.height);
+    match settings.sampling {
+        Sampling::PixelCorner => line.push_str(", one sample at each pixel's corner"),
+        sampling => line.push_str(&format!(
+            ", {} spp, seed {}",
+            thousands(sampling.samples().into()),
+            settings.seed
+        )),
+    }
     if let Some(shard) = settings.shard {
         line.push_str(&format!(", shard {shard}"));
     }
-    // Always said, so a clean render is seen to be clean.
-    line.push_str(&format!(
-        ", {} non-finite samples left out",
-        stats.non_finite
-    ));
+    line.push_str(&format!(": {:.3} s", stats.elapsed.as_secs_f64()));
+    if stats.rays > 0 {
+        line.push_str(&format!(
+            ", {} rays, {:.2} Mrays/s",
+            thousands(stats.rays),
+            stats.mrays_per_second()
+        ));
+    }
+    if stats.non_finite > 0 {
+        line.push_str(&format!(
+            ", {} non-finite samples left out",
+            thousands(stats.non_finite)
+        ));
+    }
     line
+}
+
+/// A count with its digits in groups of three, `25 246 183`, so it reads at a glance.
+#[must_use]
+pub fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (k, d) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(d);
+    }
+    out
 }
 
 #[cfg(test)]

@@ -60,17 +60,19 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
         let (iw, ih) = (input.image.width(), input.image.height());
         if (iw, ih) != (w, h) {
             return Err(format!(
-                "shard {b} is {iw}x{ih} but {a} is {w}x{h}; shards of one image have one size"
+                "shard {b}: is {iw}x{ih} but {a} is {w}x{h}; shards of one image have one size"
             ));
         }
         let (s, t) = (&first.record.command, &input.record.command);
         if s != t {
             return Err(format!(
-                "shard {b} renders '{t}' but {a} renders '{s}'; shards of one image have one scene"
+                "shard {b}: renders '{t}' but {a} renders '{s}'; shards of one image have one scene"
             ));
         }
         if input.record.gamma != first.record.gamma {
-            return Err(format!("shard {b} and {a} differ in gamma"));
+            return Err(format!(
+                "shard {b}: its gamma is not {a}'s; shards of one image have one gamma"
+            ));
         }
     }
     let base = first.record.clone();
@@ -94,7 +96,7 @@ pub fn merge(mut inputs: Vec<Input>) -> Result<(Image, Record), String> {
     streams.sort_unstable();
     if let Some(pair) = streams.windows(2).find(|p| p[0].0 == p[1].0) {
         return Err(format!(
-            "shards {} and {} hold the same samples (one random stream); give each its own \
+            "shard {}: holds the same samples as {} (one random stream); give each its own \
              --shard K/N or --seed",
             pair[0].1.display(),
             pair[1].1.display()
@@ -166,7 +168,7 @@ mod tests {
         let err = |inputs| merge(inputs).unwrap_err();
         assert!(err(vec![]).contains("no shards"));
         let size = err(vec![input("a", 1.0, 1, 10, 2), input("b", 1.0, 1, 20, 3)]);
-        assert!(size.contains("b is 3x1 but a is 2x1"), "{size}");
+        assert!(size.contains("shard b: is 3x1 but a is 2x1"), "{size}");
         let twice = err(vec![input("a", 1.0, 1, 10, 2), input("b", 1.0, 1, 10, 2)]);
         assert!(twice.contains("same samples"), "{twice}");
         let mut other = input("b", 1.0, 1, 20, 2);
