@@ -1,7 +1,7 @@
 //! Beyond the book: the command line every chapter shares.
 //!
-//! A user's mistake is one line on stderr naming the flag, the value and what is allowed, and
-//! exit status 2, before any work is done. SIGINT or SIGTERM stop a render cleanly (status 130
+//! A user's mistake is one line on stderr in one pattern, `error: --flag VALUE: what is allowed`,
+//! and exit status 2, before any work is done. SIGINT or SIGTERM stop a render cleanly (status 130
 //! or 143); see `interrupt` and `output`.
 
 use crate::book::image::Gamma;
@@ -162,8 +162,7 @@ where
 }
 
 /// `A`'s command with the flags every program has besides its own: `--completions` and `--man`.
-#[must_use]
-pub fn command_of_args<A: Parser>() -> Command {
+fn with_extras<A: Parser>() -> Command {
     A::command()
         .arg(
             Arg::new("completions")
@@ -190,7 +189,7 @@ where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let mut cmd = command_of_args::<A>();
+    let mut cmd = with_extras::<A>();
     let parsed = cmd.try_get_matches_from_mut(args).and_then(|m| {
         print_extras(&cmd, &m);
         // Read before `from_arg_matches` takes the values out.

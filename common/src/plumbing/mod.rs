@@ -1,5 +1,5 @@
 //! Beyond the book: the run-time plumbing every chapter shares (the command line, image files,
-//! signals, and the loop that runs a render on every core with a progress bar).
+//! signals, the progress bar, and the loop that runs a render on every core).
 
 pub mod cli;
 pub mod error;
