@@ -86,6 +86,12 @@ fn series() -> Vec<Series> {
         reflectance: common::material::Reflectance::SchlickBook,
         ..exact
     };
+    // Schlick's approximation itself, with the cosine it wants for rays leaving glass (the
+    // air-side angle): charted apart from the book's cosine, so the two errors are told apart.
+    let schlick = Methods {
+        reflectance: common::material::Reflectance::SchlickOutside,
+        ..exact
+    };
     let cover = Scene::Cover { grid: 22 };
     let s = |scene, label, methods, stratified, threads, accel, biased| Series {
         scene,
@@ -145,8 +151,17 @@ fn series() -> Vec<Series> {
         ),
         s(
             Scene::Dielectric,
-            "Schlick (book)",
+            "Schlick, book's cosine (book)",
             book_glass,
+            false,
+            0,
+            List,
+            true,
+        ),
+        s(
+            Scene::Dielectric,
+            "Schlick, air-side cosine",
+            schlick,
             false,
             0,
             List,
