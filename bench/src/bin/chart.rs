@@ -90,7 +90,7 @@ fn series() -> Vec<Series> {
     // Schlick's approximation itself, with the cosine it wants for rays leaving glass (the
     // air-side angle): charted apart from the book's cosine, so the two errors are told apart.
     let schlick = Methods {
-        reflectance: common::material::Reflectance::SchlickOutside,
+        reflectance: common::book::material::Reflectance::SchlickOutside,
         ..exact
     };
     let cover = Scene::Cover { grid: 22 };
