@@ -64,7 +64,13 @@ impl BookProgram {
 
     /// Its linear image of the cover at `width` x `height`, `samples` spp, `seed`, and the
     /// wall seconds it took.
-    fn image(&self, width: u32, height: u32, samples: u32, seed: u64) -> Result<(Image, f64), String> {
+    fn image(
+        &self,
+        width: u32,
+        height: u32,
+        samples: u32,
+        seed: u64,
+    ) -> Result<(Image, f64), String> {
         let start = Instant::now();
         let out = Command::new(&self.0)
             .args(["12", &width.to_string(), &height.to_string()])
@@ -81,12 +87,18 @@ impl BookProgram {
         let pixels: Vec<Color> = text
             .lines()
             .map(|l| {
-                let v: Vec<f64> = l.split_whitespace().filter_map(|x| x.parse().ok()).collect();
+                let v: Vec<f64> = l
+                    .split_whitespace()
+                    .filter_map(|x| x.parse().ok())
+                    .collect();
                 Color::new(v[0], v[1], v[2])
             })
             .collect();
         if pixels.len() != (width * height) as usize {
-            return Err(format!("{} pixels from the reference program", pixels.len()));
+            return Err(format!(
+                "{} pixels from the reference program",
+                pixels.len()
+            ));
         }
         Ok((Image::from_pixels(width, height, pixels), seconds))
     }
@@ -280,7 +292,9 @@ fn converged() -> Image {
             PathBuf::from,
         )
         .join("weekend-bench");
-    let path = dir.join(format!("ref-cover-book-{w}x{h}-{REFERENCE_SAMPLES}spp-seed1000003.f64"));
+    let path = dir.join(format!(
+        "ref-cover-book-{w}x{h}-{REFERENCE_SAMPLES}spp-seed1000003.f64"
+    ));
     if let Ok(bytes) = std::fs::read(&path)
         && bytes.len() == 24 * (w * h) as usize
     {
@@ -288,14 +302,21 @@ fn converged() -> Image {
             .chunks_exact(8)
             .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
             .collect();
-        let pixels = v.chunks_exact(3).map(|c| Color::new(c[0], c[1], c[2])).collect();
+        let pixels = v
+            .chunks_exact(3)
+            .map(|c| Color::new(c[0], c[1], c[2]))
+            .collect();
         return Image::from_pixels(w, h, pixels);
     }
     eprintln!("rendering the converged cover: {w}x{h}, {REFERENCE_SAMPLES} spp ...");
     let settings = RenderSettings::new(w, h)
         .jittered(REFERENCE_SAMPLES)
         .seed(1_000_003);
-    let r = render_with(world_on_grid(Layout::Book, BOOK_GRID), Accel::Bvh, &settings);
+    let r = render_with(
+        world_on_grid(Layout::Book, BOOK_GRID),
+        Accel::Bvh,
+        &settings,
+    );
     let bytes: Vec<u8> = r
         .image
         .pixels()
@@ -326,7 +347,10 @@ fn accuracy_for_time(book: Option<&BookProgram>) {
     let list = world_on_grid(Layout::Book, BOOK_GRID);
     let mut ours = Vec::new();
     for threads in [0, 1] {
-        let settings = RenderSettings::new(w, h).jittered(spp).seed(1).threads(threads);
+        let settings = RenderSettings::new(w, h)
+            .jittered(spp)
+            .seed(1)
+            .threads(threads);
         let runs: Vec<Rendered> = (0..3)
             .map(|_| render_with(list.clone(), Accel::Bvh, &settings))
             .collect();
@@ -335,7 +359,11 @@ fn accuracy_for_time(book: Option<&BookProgram>) {
             .map(|r| r.stats.elapsed.as_secs_f64())
             .fold(f64::INFINITY, f64::min);
         let e = rmse(&runs[0].image, &reference);
-        let name = if threads == 0 { "ours, 2 threads" } else { "ours, 1 thread" };
+        let name = if threads == 0 {
+            "ours, 2 threads"
+        } else {
+            "ours, 1 thread"
+        };
         println!(
             "  {name:<24} RMSE {e:.5}, {seconds:.3} s, RMSE·√s {:.5}",
             e * seconds.sqrt()
