@@ -1,0 +1,356 @@
+//! Beyond the book: the one adapter between the check and the chapters. It renders a scene as
+//! the chapter does (its world, its camera, its tracer), or with one change a hypothesis names,
+//! and returns each pixel's mean and the variance of its samples.
+//!
+//! The book's own rendering here is tested to equal the chapter's render function bit for bit
+//! (`check/tests/adapter.rs`), so what the check expects is what the chapters draw.
+
+use crate::scene::Scene;
+use ch12_cover::scene::Layout;
+use common::background::background;
+use common::bug::{Bug, Exhibit};
+use common::bvh::Bvh;
+use common::camera::Camera;
+use common::hittable::{HitRecord, Hittable, HittableList};
+use common::material::{Material, Scatter};
+use common::random::{PixelRng, random_unit_vector};
+use common::ray::Ray;
+use common::render::{RenderSettings, Sampler, render};
+use common::sphere::Sphere;
+use common::trace::{MAX_DEPTH, T_MIN};
+use common::vec3::{Color, Point3};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// How a diffuse bounce picks its direction, the book's way or a tutorial's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Bounce {
+    /// The material's own (the book's point in the unit ball, unless an exhibit changes it).
+    #[default]
+    Material,
+    /// A uniformly random direction in the hemisphere about the normal.
+    Hemisphere,
+}
+
+/// One way of drawing a scene: the book's, or the book's with one change.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Variant {
+    /// A bug-museum exhibit (the mistake, or the fix of a mistake the book makes).
+    pub exhibit: Option<Exhibit>,
+    /// The diffuse direction.
+    pub bounce: Bounce,
+    /// The sky computed from the ray's direction without `unit_vector`.
+    pub raw_sky: bool,
+    /// The camera sized for the other aspect: the image's for chapters 3 to 9 (whose view is
+    /// fixed), the book's for chapters 10 to 12 (whose camera follows the image).
+    pub other_aspect: bool,
+}
+
+/// Each pixel's mean linear colour and the unbiased variance of its samples, top row first.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Moments {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Mean colour of each pixel.
+    pub mean: Vec<[f64; 3]>,
+    /// Variance of one sample of each pixel (0 for the unsampled chapters), made robust
+    /// against rare paths our samples missed (see `regularise`): for the uncertainty.
+    pub variance: Vec<[f64; 3]>,
+    /// The plain sample variance: for the mean level, which the robust one would bias.
+    pub raw_variance: Vec<[f64; 3]>,
+    /// Samples per pixel behind the means (1 for the unsampled chapters).
+    pub samples: u32,
+}
+
+/// The book's settings for rendering `scene` at `width` × `height` with `samples` samples per
+/// pixel (ignored by chapters 1 to 5, which sample each pixel corner once) and `seed`.
+#[must_use]
+pub fn settings(scene: Scene, width: u32, height: u32, samples: u32, seed: u64) -> RenderSettings {
+    let s = RenderSettings::new(width, height).seed(seed);
+    match scene.book_samples() {
+        None => s,
+        Some(_) => s.jittered(samples.max(1)),
+    }
+}
+
+/// Renders `scene` the way `variant` says, with `settings`, recording every sample's square too.
+#[must_use]
+pub fn moments(scene: Scene, variant: Variant, settings: &RenderSettings) -> Moments {
+    let (w, h) = (settings.width as usize, settings.height as usize);
+    let squares: Vec<[AtomicU64; 3]> = (0..w * h).map(|_| Default::default()).collect();
+    let sample = sampler(scene, variant, settings);
+    let rendered = render(settings, |u, v, s| {
+        let c = sample.color(u, v, &mut s.rng);
+        // The pixel is the one (u, v) fall in; its samples are all drawn on one thread.
+        let i = ((u * w as f64) as usize).min(w - 1);
+        let j = ((v * h as f64) as usize).min(h - 1);
+        if c.is_finite() {
+            let cell = &squares[(h - 1 - j) * w + i];
+            for (k, x) in [c.x, c.y, c.z].into_iter().enumerate() {
+                let _ = cell[k].fetch_update(Ordering::Relaxed, Ordering::Relaxed, |b| {
+                    Some((f64::from_bits(b) + x * x).to_bits())
+                });
+            }
+        }
+        count(s);
+        c
+    });
+    let n = f64::from(settings.sampling.samples());
+    let mean: Vec<[f64; 3]> = rendered
+        .image
+        .pixels()
+        .iter()
+        .map(|c| [c.x, c.y, c.z])
+        .collect();
+    let raw: Vec<[f64; 3]> = mean
+        .iter()
+        .zip(&squares)
+        .map(|(m, sq)| {
+            [0, 1, 2].map(|k| {
+                if n < 2.0 {
+                    return 0.0;
+                }
+                let s = f64::from_bits(sq[k].load(Ordering::Relaxed));
+                ((s - n * m[k] * m[k]) / (n - 1.0)).max(0.0)
+            })
+        })
+        .collect();
+    let variance = if n < 2.0 {
+        raw.clone()
+    } else {
+        regularise(&mean, &raw, w, h, n)
+    };
+    Moments {
+        width: settings.width,
+        height: settings.height,
+        mean,
+        variance,
+        raw_variance: raw,
+        samples: settings.sampling.samples(),
+    }
+}
+
+/// Each pixel's variance, made robust against what `samples` samples may not have seen.
+///
+/// A pixel whose samples all missed a rare bright path (the sky through a glass rim, a caustic)
+/// would otherwise claim little or no noise, and one such path in the learner's pixel would look
+/// impossible. So each variance is at least the mean of its 3 × 3 neighbourhood's, and at least
+/// Δ²/samples, where Δ² is the largest spread seen within 3 pixels (a neighbour's variance plus
+/// its squared difference in mean): a path of that contrast, with a chance of 1/samples that
+/// ours missed.
+fn regularise(mean: &[[f64; 3]], raw: &[[f64; 3]], w: usize, h: usize, samples: f64) -> Vec<[f64; 3]> {
+    let mut out = raw.to_vec();
+    for y in 0..h {
+        for x in 0..w {
+            let here = y * w + x;
+            let (mut sum, mut n, mut spread) = ([0.0; 3], 0.0, [0.0f64; 3]);
+            for ny in y.saturating_sub(3)..(y + 4).min(h) {
+                for nx in x.saturating_sub(3)..(x + 4).min(w) {
+                    let q = ny * w + nx;
+                    for k in 0..3 {
+                        let d = mean[q][k] - mean[here][k];
+                        spread[k] = spread[k].max(raw[q][k] + d * d);
+                        if ny.abs_diff(y) <= 1 && nx.abs_diff(x) <= 1 {
+                            sum[k] += raw[q][k];
+                        }
+                    }
+                    if ny.abs_diff(y) <= 1 && nx.abs_diff(x) <= 1 {
+                        n += 1.0;
+                    }
+                }
+            }
+            for k in 0..3 {
+                out[here][k] = raw[here][k].max(sum[k] / n).max(spread[k] / samples);
+            }
+        }
+    }
+    out
+}
+
+fn count(s: &mut Sampler) {
+    s.count_ray();
+}
+
+/// What the chapters' scenes are made of, for the sampler.
+enum World {
+    None,
+    List(HittableList<Sphere<Material>>),
+    Tree(Bvh<Material>),
+}
+
+/// Everything one sample of a scene needs.
+struct SceneSampler {
+    scene: Scene,
+    variant: Variant,
+    camera: Camera,
+    world: World,
+    normals: HittableList<Sphere>,
+}
+
+fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSampler {
+    let image_aspect = f64::from(settings.width) / f64::from(settings.height);
+    let (bw, bh) = scene.book_size();
+    let book_aspect = f64::from(bw) / f64::from(bh);
+    let aspect = if variant.other_aspect {
+        book_aspect
+    } else {
+        image_aspect
+    };
+    let camera = match scene {
+        _ if scene.fixed_view() && variant.other_aspect => Camera::with_fov(90.0, image_aspect),
+        Scene::Ch10Fov => ch10_camera::camera(ch10_camera::Scene::Fov, aspect),
+        Scene::Ch10LookAt => ch10_camera::camera(ch10_camera::Scene::LookAt, aspect),
+        Scene::Ch10Zoom => ch10_camera::camera(ch10_camera::Scene::Zoom, aspect),
+        Scene::Ch11 => ch11_defocus::camera(aspect),
+        Scene::Ch12 => ch12_cover::camera(aspect),
+        _ => Camera::AXIS_ALIGNED,
+    };
+    let world = match scene {
+        Scene::Ch07 => World::List(grey(&ch05_normals::world())),
+        Scene::Ch08 => World::List(ch08_metal::world()),
+        Scene::Ch09 | Scene::Ch11 => World::List(ch09_dielectric::world()),
+        Scene::Ch10Fov => World::List(ch10_camera::world(ch10_camera::Scene::Fov)),
+        Scene::Ch10LookAt | Scene::Ch10Zoom => World::List(ch09_dielectric::world()),
+        Scene::Ch12 => World::Tree(Bvh::from(ch12_cover::scene::world(Layout::Book))),
+        _ => World::None,
+    };
+    SceneSampler {
+        scene,
+        variant,
+        camera,
+        world,
+        normals: ch05_normals::world(),
+    }
+}
+
+/// Chapter 7's spheres as matte surfaces keeping [`ch07_diffuse::REFLECTANCE`] of the light.
+fn grey(spheres: &HittableList<Sphere>) -> HittableList<Sphere<Material>> {
+    let mut world = HittableList::new();
+    for s in &spheres.objects {
+        let albedo = Color::splat(ch07_diffuse::REFLECTANCE);
+        world.add(Sphere::with_material(
+            s.center,
+            s.radius,
+            Material::lambertian(albedo),
+        ));
+    }
+    world
+}
+
+impl SceneSampler {
+    fn sky(&self, ray: &Ray) -> Color {
+        if self.variant.raw_sky {
+            let t = 0.5 * (ray.direction.y + 1.0);
+            (1.0 - t) * Color::ONE + t * Color::new(0.5, 0.7, 1.0)
+        } else {
+            background(ray)
+        }
+    }
+
+    fn color(&self, u: f64, v: f64, rng: &mut PixelRng) -> Color {
+        let ray = || self.camera.get_ray(u, v);
+        match self.scene {
+            Scene::Ch01 => {
+                let [r, g, b] = ch01_output_image::gradient(u, v, 1.0, 1.0);
+                Color::new(r, g, b)
+            }
+            Scene::Ch02 => ch02_vec3::gradient(u, v),
+            Scene::Ch03 => self.sky(&ray()),
+            Scene::Ch04 => {
+                let ray = ray();
+                if ch04_sphere::hit_sphere(Point3::new(0.0, 0.0, -1.0), 0.5, &ray) {
+                    Color::new(1.0, 0.0, 0.0)
+                } else {
+                    self.sky(&ray)
+                }
+            }
+            Scene::Ch05Single => {
+                let ray = ray();
+                let center = Point3::new(0.0, 0.0, -1.0);
+                match ch05_normals::hit_sphere(center, 0.5, &ray) {
+                    Some(t) if t > 0.0 => {
+                        ch05_normals::normal_color((ray.at(t) - center).normalize())
+                    }
+                    _ => self.sky(&ray),
+                }
+            }
+            Scene::Ch05World | Scene::Ch06 => {
+                let ray = ray();
+                match self.normals.hit(&ray, 0.0, f64::INFINITY) {
+                    Some(rec) => ch05_normals::normal_color(rec.normal),
+                    None => self.sky(&ray),
+                }
+            }
+            _ => {
+                let ray = if self.scene.has_lens() {
+                    match self.variant.exhibit {
+                        Some(e) => e.camera_ray(&self.camera, u, v, rng),
+                        None => self.camera.get_ray_through_lens(u, v, rng),
+                    }
+                } else {
+                    ray()
+                };
+                let depth = if self.scene == Scene::Ch07 {
+                    ch07_diffuse::MAX_BOUNCES
+                } else {
+                    MAX_DEPTH
+                };
+                match &self.world {
+                    World::List(w) => self.trace(&ray, w, depth, rng),
+                    World::Tree(w) => self.trace(&ray, w, depth, rng),
+                    World::None => Color::ZERO,
+                }
+            }
+        }
+    }
+
+    /// The book's path tracer (chapter 8's loop), with the variant's bounce, margin and sky.
+    fn trace<H>(&self, ray: &Ray, world: &H, max_depth: u32, rng: &mut PixelRng) -> Color
+    where
+        H: Hittable<Material = Material> + ?Sized,
+    {
+        let t_min = match self.variant.exhibit {
+            Some(e) if e == Bug::Acne.shown() => 0.0,
+            _ => T_MIN,
+        };
+        let mut ray = *ray;
+        let mut throughput = Color::ONE;
+        for depth in 0..=max_depth {
+            let Some(rec) = world.hit(&ray, t_min, f64::INFINITY) else {
+                return throughput.mul_elem(self.sky(&ray));
+            };
+            if depth == max_depth {
+                break;
+            }
+            let Some(scatter) = self.scatter(&ray, &rec, rng) else {
+                return Color::ZERO;
+            };
+            throughput = throughput.mul_elem(scatter.attenuation);
+            ray = scatter.ray;
+        }
+        Color::ZERO
+    }
+
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        rng: &mut PixelRng,
+    ) -> Option<Scatter> {
+        if let (Bounce::Hemisphere, Material::Lambertian { albedo, .. }) =
+            (self.variant.bounce, rec.material)
+        {
+            let d = random_unit_vector(rng);
+            let d = if d.dot(rec.normal) < 0.0 { -d } else { d };
+            return Some(Scatter {
+                attenuation: *albedo,
+                ray: Ray::new(rec.p, d),
+            });
+        }
+        match self.variant.exhibit {
+            Some(e) => e.scatter(rec.material, ray, rec, rng),
+            None => rec.material.scatter(ray, rec, rng),
+        }
+    }
+}

@@ -1,0 +1,236 @@
+//! Beyond the book: reading the learner's picture, PPM (P3 or P6, any maxval, comments in the
+//! header) or PNG, through the `image` crate's decoders, into the file's own levels.
+//!
+//! A 16-bit PNG or a PPM of maxval above 255 is converted, not refused: it is judged in its own
+//! levels (0 to 65535, or 0 to maxval), with the book's quantisation scaled to them.
+
+use image::codecs::png::PngDecoder;
+use image::codecs::pnm::PnmDecoder;
+use image::{ColorType, ImageDecoder, Limits};
+use std::io::{Cursor, Read};
+
+/// The largest width or height the check accepts.
+pub const MAX_SIDE: u32 = 8192;
+/// The most pixels the check accepts: 2²², four times the book's cover.
+pub const MAX_PIXELS: u64 = 1 << 22;
+
+/// A decoded picture: its size, its levels (0 to `maxval`) as RGB, top row first.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Picture {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The largest level: 255 for the book's files.
+    pub maxval: u32,
+    /// Three levels a pixel, top row first, left to right.
+    pub levels: Vec<u16>,
+}
+
+impl Picture {
+    /// The level of channel `k` of the pixel in column `x`, row `y` from the top.
+    #[must_use]
+    pub fn level(&self, x: u32, y: u32, k: usize) -> u16 {
+        self.levels[3 * (y as usize * self.width as usize + x as usize) + k]
+    }
+}
+
+/// Decodes a PPM or PNG file's bytes; the error is one line saying what is wrong.
+pub fn decode(bytes: &[u8]) -> Result<Picture, String> {
+    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+        decode_png(bytes)
+    } else if bytes.len() >= 2 && bytes[0] == b'P' && (b'1'..=b'7').contains(&bytes[1]) {
+        decode_pnm(bytes)
+    } else {
+        Err("not a PPM or PNG image (it starts with neither P3/P6 nor the PNG signature)".into())
+    }
+}
+
+/// Refuses sizes the check cannot judge before anything is allocated for the pixels.
+fn check_size(width: u32, height: u32) -> Result<(), String> {
+    if width == 0 || height == 0 {
+        return Err(format!("the image is {width}x{height}: it has no pixels"));
+    }
+    if width > MAX_SIDE || height > MAX_SIDE {
+        return Err(format!(
+            "the image is {width}x{height}: the check takes at most {MAX_SIDE} pixels a side"
+        ));
+    }
+    if u64::from(width) * u64::from(height) > MAX_PIXELS {
+        return Err(format!(
+            "the image is {width}x{height}: the check takes at most {MAX_PIXELS} pixels"
+        ));
+    }
+    Ok(())
+}
+
+/// One line from a decoder's error, whatever it printed.
+fn one_line(what: &str, e: &image::ImageError) -> String {
+    let text = e.to_string().replace(['\n', '\r'], " ");
+    format!("{what}: {text}")
+}
+
+fn decode_pnm(bytes: &[u8]) -> Result<Picture, String> {
+    let mut cursor = Cursor::new(bytes);
+    let decoder = PnmDecoder::new(&mut cursor).map_err(|e| one_line("bad PPM header", &e))?;
+    let (width, height) = decoder.dimensions();
+    check_size(width, height)?;
+    let maxval = decoder.header().maximal_sample();
+    let binary = matches!(bytes[1], b'4' | b'5' | b'6' | b'7');
+    let color = decoder.color_type();
+    let mut buf = vec![0u8; decoder.total_bytes() as usize];
+    decoder
+        .read_image(&mut buf)
+        .map_err(|e| one_line("bad PPM data", &e))?;
+    // A header that says less than the file holds lies as much as one that says more.
+    let mut rest = Vec::new();
+    let _ = cursor.read_to_end(&mut rest);
+    let extra = if binary {
+        rest.len().saturating_sub(1)
+    } else {
+        rest.iter().filter(|b| !b.is_ascii_whitespace()).count()
+    };
+    if extra > 0 {
+        return Err(format!(
+            "the file holds more data than its {width}x{height} header says"
+        ));
+    }
+    let values = widen(&buf, color)?;
+    // The decoder scales every maxval to 8 or 16 bits; undo it to judge the file's own levels.
+    let full = if color.bytes_per_pixel() / color.channel_count() == 2 {
+        65535.0
+    } else {
+        255.0
+    };
+    let m = f64::from(maxval);
+    let levels = values
+        .iter()
+        .map(|&v| {
+            if f64::from(maxval) == full {
+                v
+            } else {
+                (f64::from(v) * m / full).round() as u16
+            }
+        })
+        .collect();
+    Ok(Picture {
+        width,
+        height,
+        maxval,
+        levels,
+    })
+}
+
+fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
+    let mut limits = Limits::default();
+    limits.max_image_width = Some(MAX_SIDE);
+    limits.max_image_height = Some(MAX_SIDE);
+    limits.max_alloc = Some(MAX_PIXELS * 8 * 2);
+    let mut decoder = PngDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad PNG", &e))?;
+    let (width, height) = decoder.dimensions();
+    check_size(width, height)?;
+    decoder
+        .set_limits(limits)
+        .map_err(|e| one_line("bad PNG", &e))?;
+    let color = decoder.color_type();
+    let mut buf = vec![0u8; decoder.total_bytes() as usize];
+    decoder
+        .read_image(&mut buf)
+        .map_err(|e| one_line("bad PNG data", &e))?;
+    let sixteen = color.bytes_per_pixel() / color.channel_count() == 2;
+    Ok(Picture {
+        width,
+        height,
+        maxval: if sixteen { 65535 } else { 255 },
+        levels: widen(&buf, color)?,
+    })
+}
+
+/// Any grey or colour layout, 8 or 16 bits, as RGB values (alpha dropped, grey repeated).
+fn widen(buf: &[u8], color: ColorType) -> Result<Vec<u16>, String> {
+    let channels = usize::from(color.channel_count());
+    let samples: Vec<u16> = match color.bytes_per_pixel() as usize / channels {
+        1 => buf.iter().map(|&b| u16::from(b)).collect(),
+        2 => buf
+            .chunks_exact(2)
+            .map(|c| u16::from_ne_bytes([c[0], c[1]]))
+            .collect(),
+        _ => return Err(format!("unsupported sample layout {color:?}")),
+    };
+    let rgb = match channels {
+        1 | 2 => samples
+            .chunks_exact(channels)
+            .flat_map(|p| [p[0], p[0], p[0]])
+            .collect(),
+        3 | 4 => samples
+            .chunks_exact(channels)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect(),
+        _ => return Err(format!("unsupported channel count {channels}")),
+    };
+    Ok(rgb)
+}
+
+/// Reads a whole file or standard input (`-`), refusing one far larger than any image the check
+/// accepts could be.
+pub fn read_input(path: &std::path::Path) -> Result<Vec<u8>, String> {
+    // A P3 of the largest accepted image, at most 18 bytes a pixel, with room for comments.
+    const MAX_BYTES: u64 = MAX_PIXELS * 3 * 6 + (1 << 20);
+    let name = path.display();
+    let mut bytes = Vec::new();
+    let result = if path.as_os_str() == "-" {
+        std::io::stdin()
+            .lock()
+            .take(MAX_BYTES + 1)
+            .read_to_end(&mut bytes)
+    } else {
+        let file = std::fs::File::open(path).map_err(|e| format!("cannot open {name}: {e}"))?;
+        std::io::BufReader::new(file)
+            .take(MAX_BYTES + 1)
+            .read_to_end(&mut bytes)
+    };
+    result.map_err(|e| format!("cannot read {name}: {e}"))?;
+    if bytes.len() as u64 > MAX_BYTES {
+        return Err(format!("{name} is larger than any image the check accepts"));
+    }
+    Ok(bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plain_ppm_with_comments_and_another_maxval() {
+        let p = decode(b"P3\n# made by hand\n2 1 # width height\n100\n0 50 100  100 0 7\n").unwrap();
+        assert_eq!((p.width, p.height, p.maxval), (2, 1, 100));
+        assert_eq!(p.levels, vec![0, 50, 100, 100, 0, 7]);
+    }
+
+    #[test]
+    fn binary_ppm_of_sixteen_bits_keeps_its_levels() {
+        let mut f = b"P6\n1 1\n1000\n".to_vec();
+        for v in [0u16, 999, 1000] {
+            f.extend_from_slice(&v.to_be_bytes());
+        }
+        let p = decode(&f).unwrap();
+        assert_eq!((p.maxval, p.levels.clone()), (1000, vec![0, 999, 1000]));
+    }
+
+    #[test]
+    fn bad_files_are_refused_in_one_line() {
+        for bad in [
+            &b"hello"[..],
+            b"P3\n2 1\n255\n1 2 3\n",
+            b"P3\n1 1\n0\n0 0 0\n",
+            b"P3\n1 1\n70000\n0 0 0\n",
+            b"P3\n0 0\n255\n",
+            b"P3\n70000 1\n255\n0 0 0\n",
+            b"P3\n1 1\n255\n1 2 3 4 5 6\n",
+            b"P6\n2 2\n255\nabc",
+        ] {
+            let e = decode(bad).unwrap_err();
+            assert!(!e.contains('\n'), "{e}");
+        }
+    }
+}

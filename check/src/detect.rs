@@ -1,0 +1,65 @@
+//! Beyond the book: which chapter's picture an image is closest to, from a coarse look.
+//!
+//! Every scene is rendered small (one pixel for each block of the image, a few samples each) and
+//! compared with the image's block means; the nearest scenes are then checked in full.
+
+use crate::chapters::{self, Variant};
+use crate::decode::Picture;
+use crate::expect::Encoding;
+use crate::run::{SEED, book_encoding};
+use crate::scene::Scene;
+
+/// About how many blocks the coarse look compares.
+const BLOCKS: u32 = 1200;
+/// Samples per pixel of the coarse renders.
+const SAMPLES: u32 = 8;
+
+/// Every scene with its distance from `picture` (mean squared difference of block means, in
+/// levels of 255), nearest first.
+#[must_use]
+pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
+    let (w, h) = (picture.width, picture.height);
+    let f = (f64::from(w) * f64::from(h) / f64::from(BLOCKS))
+        .sqrt()
+        .ceil()
+        .max(1.0) as u32;
+    let (sw, sh) = (w.div_ceil(f), h.div_ceil(f));
+    // The image's block means, in levels of 255.
+    let to_255 = 255.0 / f64::from(picture.maxval);
+    let mut means = vec![[0.0f64; 3]; (sw * sh) as usize];
+    let mut counts = vec![0u32; (sw * sh) as usize];
+    for y in 0..h {
+        for x in 0..w {
+            let b = ((y / f) * sw + x / f) as usize;
+            counts[b] += 1;
+            for (k, m) in means[b].iter_mut().enumerate() {
+                *m += f64::from(picture.level(x, y, k)) * to_255;
+            }
+        }
+    }
+    for (m, n) in means.iter_mut().zip(&counts) {
+        *m = m.map(|v| v / f64::from(*n));
+    }
+    // A block of a partial edge covers less than f pixels: render at the size that keeps the
+    // image's aspect, which is what a block grid of w/f by h/f pixels sees.
+    let mut out: Vec<(Scene, f64)> = Scene::ALL
+        .into_iter()
+        .map(|scene| {
+            let settings = chapters::settings(scene, sw, sh, SAMPLES, SEED).jittered(SAMPLES);
+            let m = chapters::moments(scene, Variant::default(), &settings);
+            let enc = Encoding {
+                maxval: 255,
+                ..book_encoding(scene, 255)
+            };
+            let d: f64 = m
+                .mean
+                .iter()
+                .zip(&means)
+                .map(|(c, l)| (0..3).map(|k| (enc.level(c[k]) - l[k]).powi(2)).sum::<f64>())
+                .sum();
+            (scene, d / (3.0 * f64::from(sw * sh)))
+        })
+        .collect();
+    out.sort_by(|a, b| a.1.total_cmp(&b.1));
+    out
+}

@@ -1,0 +1,304 @@
+//! Beyond the book: judging a picture against an expected one, with the noise.
+//!
+//! Noisy pictures (chapter 6 on) are tested three ways, each at a small chance of a false alarm:
+//! every pixel's z-score, every block's (the sum of its pixels' differences over its standard
+//! deviation, at two block sizes), and the χ² of all small blocks together, which finds a bias
+//! too small for any one block (the exact Lambertian against the book's in-ball diffuse). The
+//! unsampled chapters 1 to 5 are compared exactly, allowing the one-level differences rounding
+//! makes, and a pixel on an edge that rounding put on the other side.
+
+use crate::decode::Picture;
+use crate::expect::{Expected, upper_tail};
+
+/// The chance that one test of a correct picture raises a false alarm; the four together stay
+/// below 1% (measured: see the book's page "Check your own render").
+pub const ALPHA: f64 = 0.002;
+/// Small blocks (side, pixels), and large ones.
+pub const BLOCKS: [u32; 2] = [4, 16];
+/// Variance added to every level: the one-level disagreements that float arithmetic (32-bit in
+/// the book's program, 64-bit here) makes at a level's edge.
+pub const ROUNDING_VARIANCE: f64 = 0.25;
+
+/// Where a picture differs most.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Place {
+    /// Leftmost column.
+    pub x0: u32,
+    /// Topmost row.
+    pub y0: u32,
+    /// One past the rightmost column.
+    pub x1: u32,
+    /// One past the bottom row.
+    pub y1: u32,
+    /// The channel (0 red, 1 green, 2 blue).
+    pub channel: usize,
+    /// The signed z-score, or the level difference for exact comparisons.
+    pub z: f64,
+}
+
+impl Place {
+    /// Where, as the verdict says it.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        let side = if self.z > 0.0 { "lighter" } else { "darker" };
+        let ch = ["red", "green", "blue"][self.channel];
+        if self.x1 - self.x0 == 1 && self.y1 - self.y0 == 1 {
+            format!("at pixel ({}, {}) from the top left, {ch} {side}", self.x0, self.y0)
+        } else {
+            format!(
+                "in pixels x {}-{}, y {}-{} from the top left, {ch} {side}",
+                self.x0,
+                self.x1 - 1,
+                self.y0,
+                self.y1 - 1
+            )
+        }
+    }
+}
+
+/// The outcome of one comparison.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Judgement {
+    /// Whether the picture is consistent with the expected one.
+    pub pass: bool,
+    /// How far it is, for ranking hypotheses: lower explains better.
+    pub score: f64,
+    /// The figure that decided it, for the verdict line.
+    pub figure: String,
+    /// Where it differs most.
+    pub worst: Place,
+}
+
+/// The |z| that `tests` standard normal scores all stay below with probability 1 − `alpha`.
+#[must_use]
+pub fn sidak(tests: usize, alpha: f64) -> f64 {
+    let each = -((-alpha).ln_1p() / tests.max(1) as f64).exp_m1();
+    let (mut lo, mut hi) = (0.0, 40.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if 2.0 * upper_tail(mid) > each {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+/// The z-score of each block of `side` × `side` pixels and channel, row-major by block.
+#[must_use]
+pub fn block_z(picture: &Picture, e: &Expected, side: u32) -> (u32, u32, Vec<[f64; 3]>) {
+    let (w, h) = (picture.width, picture.height);
+    let (bw, bh) = (w.div_ceil(side), h.div_ceil(side));
+    let mut sums = vec![[(0.0, 0.0); 3]; (bw * bh) as usize];
+    for y in 0..h {
+        for x in 0..w {
+            let b = ((y / side) * bw + x / side) as usize;
+            let p = 3 * (y * w + x) as usize;
+            for k in 0..3 {
+                let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
+                sums[b][k].0 += d;
+                sums[b][k].1 += e.variance[p + k] + ROUNDING_VARIANCE;
+            }
+        }
+    }
+    let z = sums
+        .iter()
+        .map(|s| [0, 1, 2].map(|k| s[k].0 / s[k].1.sqrt()))
+        .collect();
+    (bw, bh, z)
+}
+
+/// Judges a sampled picture against the distribution expected of it.
+#[must_use]
+pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
+    let (w, h) = (picture.width, picture.height);
+    let mut worst = Place {
+        x0: 0,
+        y0: 0,
+        x1: 1,
+        y1: 1,
+        channel: 0,
+        z: 0.0,
+    };
+    let mut worst_ratio = 0.0;
+    let mut failed = Vec::new();
+    // Each pixel.
+    let pixel_limit = sidak(3 * (w * h) as usize, ALPHA);
+    let mut pixel_max = 0.0f64;
+    for y in 0..h {
+        for x in 0..w {
+            let p = 3 * (y * w + x) as usize;
+            for k in 0..3 {
+                let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
+                let z = d / (e.variance[p + k] + ROUNDING_VARIANCE).sqrt();
+                pixel_max = pixel_max.max(z.abs());
+                if z.abs() / pixel_limit > worst_ratio {
+                    worst_ratio = z.abs() / pixel_limit;
+                    worst = Place {
+                        x0: x,
+                        y0: y,
+                        x1: x + 1,
+                        y1: y + 1,
+                        channel: k,
+                        z,
+                    };
+                }
+            }
+        }
+    }
+    if pixel_max >= pixel_limit {
+        failed.push(format!("a pixel |z| {pixel_max:.1} >= {pixel_limit:.1}"));
+    }
+    // Blocks, small and large.
+    let mut chi2 = 0.0;
+    let mut dof = 0usize;
+    let mut block_max = 0.0f64;
+    let mut block_limit = 1.0;
+    for side in BLOCKS {
+        let (bw, _, z) = block_z(picture, e, side);
+        let limit = sidak(3 * z.len(), ALPHA);
+        for (b, zs) in z.iter().enumerate() {
+            for (k, &zk) in zs.iter().enumerate() {
+                if side == BLOCKS[0] {
+                    chi2 += zk * zk;
+                    dof += 1;
+                }
+                if zk.abs() / limit > worst_ratio {
+                    worst_ratio = zk.abs() / limit;
+                    let (bx, by) = (b as u32 % bw, b as u32 / bw);
+                    worst = Place {
+                        x0: bx * side,
+                        y0: by * side,
+                        x1: ((bx + 1) * side).min(w),
+                        y1: ((by + 1) * side).min(h),
+                        channel: k,
+                        z: zk,
+                    };
+                }
+                if zk.abs() / limit > block_max / block_limit {
+                    block_max = zk.abs();
+                    block_limit = limit;
+                }
+            }
+        }
+        let max = z.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        if max >= limit {
+            failed.push(format!("a {side}x{side} block |z| {max:.1} >= {limit:.1}"));
+        }
+    }
+    // All small blocks together: Wilson–Hilferty's normal approximation of χ².
+    let k = dof as f64;
+    let wh = ((chi2 / k).cbrt() - (1.0 - 2.0 / (9.0 * k))) / (2.0 / (9.0 * k)).sqrt();
+    let wh_limit = sidak(1, 2.0 * ALPHA);
+    if wh >= wh_limit {
+        failed.push(format!(
+            "chi2/dof {:.2} over {dof} blocks (z {wh:.1} >= {wh_limit:.1})",
+            chi2 / k
+        ));
+    }
+    let pass = failed.is_empty();
+    let figure = if pass {
+        format!(
+            "largest block |z| {block_max:.1} < {block_limit:.1}, chi2/dof {:.2}",
+            chi2 / k
+        )
+    } else {
+        failed.join("; ")
+    };
+    Judgement {
+        pass,
+        score: chi2 / k,
+        figure,
+        worst,
+    }
+}
+
+/// Judges an unsampled picture (chapters 1 to 5) against the exact levels expected.
+///
+/// A channel more than `tolerance` levels off is excused when a neighbouring pixel's expected
+/// level is within the tolerance of it: an edge that rounding moved by a pixel.
+#[must_use]
+pub fn judge_exact(picture: &Picture, e: &Expected, tolerance: f64) -> Judgement {
+    let (w, h) = (picture.width as i64, picture.height as i64);
+    let mut off_by_one = 0usize;
+    let mut off = 0usize;
+    let mut score = 0.0;
+    let mut worst = Place {
+        x0: 0,
+        y0: 0,
+        x1: 1,
+        y1: 1,
+        channel: 0,
+        z: 0.0,
+    };
+    for y in 0..h {
+        for x in 0..w {
+            let p = 3 * (y * w + x) as usize;
+            for k in 0..3 {
+                let v = f64::from(picture.levels[p + k]);
+                let d = v - e.mean[p + k];
+                if d.abs() == 0.0 {
+                    continue;
+                }
+                if d.abs() <= tolerance {
+                    off_by_one += 1;
+                    continue;
+                }
+                let excused = (-1..=1).any(|dy| {
+                    (-1..=1).any(|dx| {
+                        let (nx, ny) = (x + dx, y + dy);
+                        (0..w).contains(&nx)
+                            && (0..h).contains(&ny)
+                            && (v - e.mean[3 * (ny * w + nx) as usize + k]).abs() <= tolerance
+                    })
+                });
+                if excused {
+                    off_by_one += 1;
+                    continue;
+                }
+                off += 1;
+                let over = d.abs() - tolerance;
+                score += over * over;
+                if d.abs() > worst.z.abs() {
+                    worst = Place {
+                        x0: x as u32,
+                        y0: y as u32,
+                        x1: x as u32 + 1,
+                        y1: y as u32 + 1,
+                        channel: k,
+                        z: d,
+                    };
+                }
+            }
+        }
+    }
+    let channels = (3 * w * h) as f64;
+    let pass = off == 0;
+    let figure = if pass {
+        format!("every channel within one level; {off_by_one} off by one")
+    } else {
+        format!(
+            "{off} channels off by more than one level, the largest by {:.0}",
+            worst.z.abs()
+        )
+    };
+    Judgement {
+        pass,
+        score: score / channels,
+        figure,
+        worst,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sidaks_threshold() {
+        // One two-sided test at 5%: 1.96.
+        assert!((sidak(1, 0.05) - 1.959_96).abs() < 1e-3);
+        assert!(sidak(1000, 0.002) > sidak(10, 0.002));
+    }
+}

@@ -1,0 +1,90 @@
+//! `check`: does my picture match the book's, and if not, which mistake is it?
+//!
+//! `cargo run --release -p check -- my-image.ppm [--chapter N [--scene NAME]] [--samples N]
+//! [--diff diff.png]`. The first line of stdout is the verdict; exit status 0 for a match, 1
+//! for a difference, 2 for bad input (one line on stderr).
+
+use check::scene::Scene;
+use check::{Request, decode, report};
+use clap::Parser;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Judges your render of a chapter of Ray Tracing in One Weekend against the book's picture.
+#[derive(Parser, Debug)]
+#[command(version)]
+struct Args {
+    /// Your image: PPM (P3 or P6, any maxval) or PNG (8 or 16 bits); `-` reads stdin.
+    #[arg(required_unless_present = "list")]
+    file: Option<PathBuf>,
+    /// The chapter you rendered, 1 to 12 [default: the one the image is closest to].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=12))]
+    chapter: Option<u32>,
+    /// The chapter's scene, where it has several (5: single, world; 10: fov, look-at, zoom).
+    #[arg(long, requires = "chapter", value_name = "NAME")]
+    scene: Option<String>,
+    /// The samples per pixel you used [default: the book's, and an estimate from the noise].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    samples: Option<u32>,
+    /// Also write a picture of yours, the expected one and where they differ, as PNG.
+    #[arg(long, value_name = "PNG")]
+    diff: Option<PathBuf>,
+    /// Print the chapters, scenes and mistakes the check knows.
+    #[arg(long)]
+    list: bool,
+}
+
+fn main() -> ExitCode {
+    let args = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => return fail(e.render().to_string().lines().next().unwrap_or("error")),
+    };
+    if args.list {
+        print!("{}", report::list());
+        return ExitCode::SUCCESS;
+    }
+    match run(&args) {
+        Ok(matches) => ExitCode::from(if matches { 0 } else { 1 }),
+        Err(e) => fail(&e),
+    }
+}
+
+fn fail(message: &str) -> ExitCode {
+    let message = message.strip_prefix("error: ").unwrap_or(message);
+    eprintln!("check: {message}");
+    ExitCode::from(2)
+}
+
+fn run(args: &Args) -> Result<bool, String> {
+    let file = args.file.as_ref().ok_or("no image given")?;
+    let scene = match args.chapter {
+        Some(n) => Some(Scene::of_chapter(n, args.scene.as_deref())?),
+        None => None,
+    };
+    if let Some(d) = &args.diff {
+        if d.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase) != Some("png".into()) {
+            return Err(format!("--diff {}: the diff is written as PNG; name it .png", d.display()));
+        }
+    }
+    let bytes = decode::read_input(file)?;
+    let name = file.display().to_string();
+    let picture = decode::decode(&bytes).map_err(|e| format!("{name}: {e}"))?;
+    let request = Request {
+        scene,
+        samples: args.samples,
+        progress: true,
+    };
+    let outcome = check::check(&picture, &request);
+    if let Some(d) = &args.diff {
+        check::diff::write(d, &picture, &outcome.expected)?;
+    }
+    println!("{}", report::verdict(&name, &outcome));
+    for line in report::explanations(&outcome) {
+        println!("{line}");
+    }
+    Ok(outcome.matches)
+}

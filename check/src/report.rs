@@ -1,0 +1,71 @@
+//! Beyond the book: the check's words — the verdict line, the ranked mistakes, and `--list`.
+
+use crate::mistake::NAMES;
+use crate::run::Outcome;
+use crate::scene::Scene;
+
+/// The verdict, the first line of stdout: `FILE: matches chNN-name (...)` or
+/// `FILE: differs from chNN-name: ...`.
+#[must_use]
+pub fn verdict(file: &str, o: &Outcome) -> String {
+    let mut figures = vec![o.book.figure.clone()];
+    if let Some(n) = o.samples {
+        figures.push(format!("at {n} spp"));
+    }
+    figures.extend(o.notes.iter().cloned());
+    let label = o.scene.label();
+    if o.matches {
+        format!("{file}: matches {label} ({})", figures.join("; "))
+    } else {
+        let (first, rest) = figures.split_first().expect("a figure");
+        let mut line = format!("{file}: differs from {label}: {first}");
+        if !rest.is_empty() {
+            line.push_str(&format!(" ({})", rest.join("; ")));
+        }
+        line
+    }
+}
+
+/// The lines after the verdict: each explaining mistake, best first, or an honest "nothing".
+#[must_use]
+pub fn explanations(o: &Outcome) -> Vec<String> {
+    if o.matches {
+        return Vec::new();
+    }
+    let line = |r: &crate::run::Ranked| format!("mistake: {}: {}", r.mistake.name, r.mistake.text);
+    if !o.explained.is_empty() {
+        return o.explained.iter().map(line).collect();
+    }
+    let mut out = vec![format!(
+        "unexplained: no mistake the check knows explains it; it differs most {}",
+        o.book.worst.describe()
+    )];
+    for r in &o.nearest {
+        out.push(format!("nearest {}", line(r)));
+    }
+    out
+}
+
+/// What `check --list` prints: the chapters and their scenes, then the mistakes.
+#[must_use]
+pub fn list() -> String {
+    let mut out = String::from("chapters and scenes (--chapter N [--scene NAME]):\n");
+    for s in Scene::ALL {
+        let scene = s.scene_name().map_or(String::new(), |n| format!(" --scene {n}"));
+        let samples = s
+            .book_samples()
+            .map_or("exact".to_owned(), |n| format!("{n} spp"));
+        let (w, h) = s.book_size();
+        out.push_str(&format!(
+            "  --chapter {}{scene}: {}, {}, {w}x{h}, {samples}\n",
+            s.chapter(),
+            s.package(),
+            s.what()
+        ));
+    }
+    out.push_str("mistakes:\n");
+    for (name, what) in NAMES {
+        out.push_str(&format!("  {name}: {what}\n"));
+    }
+    out
+}

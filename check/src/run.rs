@@ -1,0 +1,314 @@
+//! Beyond the book: one whole check, from a decoded picture to a verdict and ranked mistakes.
+
+use crate::chapters::{self, Moments, Variant};
+use crate::decode::Picture;
+use crate::expect::{Encoding, Expected, expected};
+use crate::judge::{Judgement, judge_exact, judge_noisy};
+use crate::mistake::{self, Change, Mistake};
+use crate::noise;
+use crate::scene::Scene;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::collections::HashMap;
+use std::io::IsTerminal;
+
+/// The seed of the check's own renders: apart from the chapters' default 0, so a learner who
+/// renders with our chapters is not compared with the very same noise.
+pub const SEED: u64 = 0x00c0_ffee;
+/// The fewest samples per pixel the check renders its expected pictures with.
+pub const FEWEST_SAMPLES: u32 = 64;
+/// The most: beyond this our noise is a small part of the comparison's.
+pub const MOST_SAMPLES: u32 = 128;
+/// Samples per pixel of the first look at each rendered mistake; the best few are then
+/// rendered again at the full count.
+pub const FIRST_LOOK: u32 = 16;
+/// How many rendered mistakes get the second, full look.
+pub const SECOND_LOOK: usize = 3;
+
+/// What the learner asked.
+#[derive(Clone, Debug, Default)]
+pub struct Request {
+    /// The chapter and scene, if given.
+    pub scene: Option<Scene>,
+    /// The samples per pixel, if given.
+    pub samples: Option<u32>,
+    /// Draw a progress bar (on a terminal only).
+    pub progress: bool,
+}
+
+/// A mistake's standing against the picture.
+#[derive(Clone, Debug)]
+pub struct Ranked {
+    /// The mistake.
+    pub mistake: Mistake,
+    /// How it fared.
+    pub judgement: Judgement,
+}
+
+/// What the check found.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// The scene judged against.
+    pub scene: Scene,
+    /// Whether the picture matches the book's.
+    pub matches: bool,
+    /// The book's judgement.
+    pub book: Judgement,
+    /// The samples per pixel the book's picture was judged at.
+    pub samples: Option<u32>,
+    /// The samples per pixel the noise suggests, if it could be estimated.
+    pub estimate: Option<u32>,
+    /// Remarks for the verdict's parenthesis ("this looks like chapter 8's scene").
+    pub notes: Vec<String>,
+    /// The mistakes that explain the picture, best first (empty on a match).
+    pub explained: Vec<Ranked>,
+    /// The nearest mistakes when none explains it.
+    pub nearest: Vec<Ranked>,
+    /// The expected picture, for `--diff`.
+    pub expected: Expected,
+}
+
+/// The renders of one check, each made once.
+struct Renders<'a> {
+    picture: &'a Picture,
+    scene: Scene,
+    ours: u32,
+    cache: HashMap<(Variant, u32), Moments>,
+    bar: ProgressBar,
+}
+
+impl Renders<'_> {
+    fn get(&mut self, variant: Variant) -> &Moments {
+        let (scene, w, h, ours) = (
+            self.scene,
+            self.picture.width,
+            self.picture.height,
+            self.ours,
+        );
+        let bar = &self.bar;
+        self.cache.entry((variant, ours)).or_insert_with(|| {
+            let s = chapters::settings(scene, w, h, ours, SEED);
+            let m = chapters::moments(scene, variant, &s);
+            bar.inc(1);
+            m
+        })
+    }
+}
+
+fn progress(request: &Request, renders: u64) -> ProgressBar {
+    if !request.progress || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(renders);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} renders {msg}")
+            .expect("a valid progress template")
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+/// The book's encoding of `scene` for a file of `maxval`.
+#[must_use]
+pub fn book_encoding(scene: Scene, maxval: u32) -> Encoding {
+    Encoding {
+        power: if scene.gamma_two() { 0.5 } else { 1.0 },
+        wrap: false,
+        maxval,
+    }
+}
+
+/// The levels a file of `maxval` may differ by through rounding: one level of the book's 255.
+#[must_use]
+pub fn tolerance(maxval: u32) -> f64 {
+    (f64::from(maxval) / 255.0).ceil().max(1.0)
+}
+
+fn judge(picture: &Picture, scene: Scene, e: &Expected) -> Judgement {
+    if scene.book_samples().is_none() {
+        judge_exact(picture, e, tolerance(picture.maxval))
+    } else {
+        judge_noisy(picture, e)
+    }
+}
+
+/// The expected picture under `change`, from the book's render or the change's own.
+fn expected_under(
+    renders: &mut Renders<'_>,
+    change: Change,
+    encoding: Encoding,
+    samples: u32,
+) -> Expected {
+    let book = |r: &mut Renders<'_>, enc: Encoding, n: u32| expected(r.get(Variant::default()), enc, n);
+    match change {
+        Change::Book => book(renders, encoding, samples),
+        Change::Render(v) => expected(renders.get(v), encoding, samples),
+        Change::NoGamma => book(renders, Encoding { power: 1.0, ..encoding }, samples),
+        Change::ExtraGamma => book(
+            renders,
+            Encoding {
+                power: encoding.power * 0.5,
+                ..encoding
+            },
+            samples,
+        ),
+        Change::Wrap => book(renders, Encoding { wrap: true, ..encoding }, samples),
+        Change::Samples(n) => book(renders, encoding, n),
+        Change::UpsideDown => flip(&book(renders, encoding, samples), true),
+        Change::Mirrored => flip(&book(renders, encoding, samples), false),
+        Change::Channels(order) => {
+            let e = book(renders, encoding, samples);
+            let permute = |v: &[f64]| -> Vec<f64> {
+                v.chunks_exact(3)
+                    .flat_map(|p| order.map(|k| p[k]))
+                    .collect()
+            };
+            Expected {
+                mean: permute(&e.mean),
+                variance: permute(&e.variance),
+                ..e
+            }
+        }
+    }
+}
+
+/// The picture turned upside down (`rows`) or mirrored.
+fn flip(e: &Expected, rows: bool) -> Expected {
+    let (w, h) = (e.width as usize, e.height as usize);
+    let at = |v: &[f64]| -> Vec<f64> {
+        let mut out = Vec::with_capacity(v.len());
+        for y in 0..h {
+            for x in 0..w {
+                let (sx, sy) = if rows { (x, h - 1 - y) } else { (w - 1 - x, y) };
+                let p = 3 * (sy * w + sx);
+                out.extend_from_slice(&v[p..p + 3]);
+            }
+        }
+        out
+    };
+    Expected {
+        mean: at(&e.mean),
+        variance: at(&e.variance),
+        ..e.clone()
+    }
+}
+
+/// Checks `picture` against `scene`.
+#[must_use]
+pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcome {
+    let stated = request.samples.or(scene.book_samples());
+    let ours = stated.map_or(1, |n| n.clamp(FEWEST_SAMPLES, MOST_SAMPLES));
+    let candidates = mistake::candidates(scene, picture.width, picture.height, picture.maxval);
+    let distinct_renders = 1 + SECOND_LOOK + candidates
+        .iter()
+        .filter(|m| matches!(m.change, Change::Render(_)))
+        .count();
+    let mut renders = Renders {
+        picture,
+        scene,
+        ours,
+        cache: HashMap::new(),
+        bar: progress(request, distinct_renders as u64),
+    };
+    let encoding = book_encoding(scene, picture.maxval);
+    let samples = stated.unwrap_or(1);
+    let book_expected = expected_under(&mut renders, Change::Book, encoding, samples);
+    let book = judge(picture, scene, &book_expected);
+    let estimate = stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
+    let mut notes = Vec::new();
+    let (bw, bh) = scene.book_size();
+    if (picture.width, picture.height) != (bw, bh) {
+        notes.push(format!(
+            "judged at your {}x{}; the book's is {bw}x{bh}",
+            picture.width, picture.height
+        ));
+    }
+    let disagrees = match (estimate, stated) {
+        (Some(e), Some(s)) => {
+            let r = f64::from(e) / f64::from(s);
+            !(0.67..=1.5).contains(&r)
+        }
+        _ => false,
+    };
+    if let (true, Some(e)) = (disagrees, estimate) {
+        notes.push(format!("your image is as noisy as about {e} spp"));
+    }
+    let mut outcome = Outcome {
+        scene,
+        matches: book.pass,
+        book: book.clone(),
+        samples: stated,
+        estimate,
+        notes,
+        explained: Vec::new(),
+        nearest: Vec::new(),
+        expected: book_expected,
+    };
+    if book.pass {
+        renders.bar.finish_and_clear();
+        return outcome;
+    }
+    let mut all = candidates;
+    if let (true, Some(e), Some(s)) = (disagrees, estimate, stated) {
+        all.push(mistake::samples(e, s));
+    }
+    let full = renders.ours;
+    let rank = |renders: &mut Renders<'_>, m: &Mistake| {
+        let e = expected_under(renders, m.change, encoding, samples);
+        judge(picture, scene, &e)
+    };
+    // A first look at every mistake, the rendered ones at few samples.
+    renders.ours = full.min(FIRST_LOOK);
+    let mut ranked: Vec<Ranked> = all
+        .into_iter()
+        .map(|m| {
+            let judgement = if matches!(m.change, Change::Render(_)) {
+                rank(&mut renders, &m)
+            } else {
+                renders.ours = full;
+                let j = rank(&mut renders, &m);
+                renders.ours = full.min(FIRST_LOOK);
+                j
+            };
+            Ranked {
+                judgement,
+                mistake: m,
+            }
+        })
+        .collect();
+    ranked.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
+    // A second look at the best rendered ones, at the full count.
+    renders.ours = full;
+    let mut again = 0;
+    for r in &mut ranked {
+        if again == SECOND_LOOK {
+            break;
+        }
+        if matches!(r.mistake.change, Change::Render(_)) && full > FIRST_LOOK {
+            r.judgement = rank(&mut renders, &r.mistake);
+            again += 1;
+        }
+    }
+    ranked.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
+    let (explained, rest): (Vec<Ranked>, Vec<Ranked>) =
+        ranked.into_iter().partition(|r| r.judgement.pass);
+    outcome.explained = dedup(explained);
+    if outcome.explained.is_empty() {
+        // The nearest ones that at least halve the book's distance.
+        outcome.nearest = dedup(
+            rest.into_iter()
+                .filter(|r| r.judgement.score < 0.5 * book.score)
+                .collect(),
+        );
+        outcome.nearest.truncate(3);
+    }
+    outcome
+}
+
+/// One line per name: the best of each (the channel orders share one).
+fn dedup(ranked: Vec<Ranked>) -> Vec<Ranked> {
+    let mut seen = std::collections::HashSet::new();
+    ranked
+        .into_iter()
+        .filter(|r| seen.insert(r.mistake.name))
+        .collect()
+}
