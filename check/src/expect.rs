@@ -50,30 +50,48 @@ pub struct Expected {
     pub mean: Vec<f64>,
     /// Variance of each channel's level.
     pub variance: Vec<f64>,
+    /// Variance of each channel's level allowing a full-brightness path that our samples had a
+    /// chance of 1 in their count to miss: for the test of single pixels, where one such path
+    /// decides.
+    pub pixel_variance: Vec<f64>,
 }
 
 /// The distribution of the learner's levels, for a learner who took `samples` samples per pixel.
 #[must_use]
 pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
+    use rayon::prelude::*;
     let n = f64::from(samples.max(1));
     let ours = f64::from(m.samples.max(1));
-    let mut mean = Vec::with_capacity(m.mean.len() * 3);
-    let mut variance = Vec::with_capacity(m.mean.len() * 3);
-    for ((mu, var), raw) in m.mean.iter().zip(&m.variance).zip(&m.raw_variance) {
-        for k in 0..3 {
-            // The mean level from the learner's noise alone; its spread from both, robustly.
-            let (e, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
-            let s2 = var[k] * (1.0 / n + 1.0 / ours);
-            let (_, v) = level_moments(mu[k], s2.sqrt(), encoding);
-            mean.push(e);
-            variance.push(v);
-        }
-    }
+    let both = 1.0 / n + 1.0 / ours;
+    let per_pixel: Vec<[(f64, f64, f64); 3]> = m
+        .mean
+        .par_iter()
+        .zip(&m.variance)
+        .zip(&m.raw_variance)
+        .map(|((mu, var), raw)| {
+            [0, 1, 2].map(|k| {
+                // The mean level from the learner's noise alone; its spread from both, robustly.
+                let (e, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
+                let (_, v) = level_moments(mu[k], (var[k] * both).sqrt(), encoding);
+                let rare = if m.samples > 1 {
+                    (1.0 - mu[k]).max(0.0).powi(2) / ours
+                } else {
+                    0.0
+                };
+                let (_, vp) = level_moments(mu[k], (var[k].max(rare) * both).sqrt(), encoding);
+                (e, v, vp)
+            })
+        })
+        .collect();
+    let flat = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<f64> {
+        per_pixel.iter().flat_map(|p| p.iter().map(f)).collect()
+    };
     Expected {
         width: m.width,
         height: m.height,
-        mean,
-        variance,
+        mean: flat(|t| t.0),
+        variance: flat(|t| t.1),
+        pixel_variance: flat(|t| t.2),
     }
 }
 
@@ -90,17 +108,27 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
         encoding.maxval
     };
     let level_of = |c: f64| scale * c.clamp(0.0, 1.0).powf(encoding.power);
-    let lo = level_of(mu - 8.0 * sd).floor().max(0.0) as u32;
-    let hi = (level_of(mu + 8.0 * sd).ceil() as u32).min(top);
-    if hi - lo > 1024 {
+    let lo = level_of(mu - 6.0 * sd).floor().max(0.0) as u32;
+    let hi = (level_of(mu + 6.0 * sd).ceil() as u32).min(top);
+    // Spread over many levels, the quantiser is as good as continuous (its error in the mean
+    // falls like exp(-2π²σ²) with the spread σ in levels).
+    if hi - lo > 24 {
         return smooth_moments(mu, sd, encoding);
     }
+    let threshold = |k: u32| {
+        let x = f64::from(k) / scale;
+        match encoding.power {
+            p if p == 1.0 => x,
+            p if p == 0.5 => x * x,
+            p if p == 0.25 => (x * x) * (x * x),
+            p => x.powf(1.0 / p),
+        }
+    };
     // Levels up to `lo` are certainly reached: their terms sum to lo and lo².
     let (mut e, mut e2) = (f64::from(lo), f64::from(lo) * f64::from(lo));
     let mut p_top = if hi == top && lo == top { 1.0 } else { 0.0 };
     for k in lo + 1..=hi {
-        let threshold = (f64::from(k) / scale).powf(1.0 / encoding.power);
-        let p = upper_tail((threshold - mu) / sd);
+        let p = upper_tail((threshold(k) - mu) / sd);
         e += p;
         e2 += f64::from(2 * k - 1) * p;
         if k == top {
@@ -115,14 +143,40 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     (e, (e2 - e * e).max(0.0))
 }
 
-/// For files of many levels: the level as a continuous quantity, by Gauss–Hermite quadrature,
-/// with the quantiser's mean offset of −½ and variance of 1/12.
+/// For a spread over many levels: the level as a continuous quantity, by Gauss–Hermite
+/// quadrature, less the quantiser's mean fraction (½ inside, 0 where the channel is clamped to
+/// black, 0.99 where to full) and plus its variance of 1/12 inside.
 fn smooth_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
-    // Nodes and weights of the 10-point rule for ∫ f(x) exp(−x²) dx.
-    const X: [f64; 5] = [0.342_901_327_2, 1.036_610_83, 1.756_683_649, 2.532_731_674, 3.436_159_119];
-    const W: [f64; 5] = [0.610_862_634, 0.240_138_611, 0.033_874_394, 0.001_343_646, 0.000_007_64];
+    // Nodes and weights of the 20-point rule for ∫ f(x) exp(−x²) dx, positive half.
+    const X: [f64; 10] = [
+        0.245_340_708_300_901_3,
+        0.737_473_728_545_393_8,
+        1.234_076_215_395_323,
+        1.738_537_712_116_586,
+        2.254_974_002_089_276,
+        2.788_806_058_428_131,
+        3.347_854_567_383_216,
+        3.944_764_040_115_625,
+        4.603_682_449_550_744,
+        5.387_480_890_011_233,
+    ];
+    const W: [f64; 10] = [
+        4.622_436_696_006_1e-1,
+        2.866_755_053_628_3e-1,
+        1.090_172_060_200_2e-1,
+        2.481_052_088_746_4e-2,
+        3.243_773_342_238e-3,
+        2.283_386_360_163_5e-4,
+        7.802_556_478_532e-6,
+        1.086_069_370_769e-7,
+        4.399_340_992_273e-10,
+        2.229_393_645_534e-13,
+    ];
     let scale = encoding.scale();
-    let f = |x: f64| scale * (mu + std::f64::consts::SQRT_2 * sd * x).clamp(0.0, 1.0).powf(encoding.power);
+    let f = |x: f64| {
+        let c = (mu + std::f64::consts::SQRT_2 * sd * x).clamp(0.0, 1.0);
+        scale * c.powf(encoding.power)
+    };
     let (mut e, mut e2) = (0.0, 0.0);
     for (x, w) in X.iter().zip(W) {
         for y in [f(*x), f(-x)] {
@@ -132,7 +186,17 @@ fn smooth_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     }
     let norm = std::f64::consts::PI.sqrt();
     let (e, e2) = (e / norm, e2 / norm);
-    (e - 0.5, (e2 - e * e).max(0.0) + 1.0 / 12.0)
+    let black = 1.0 - upper_tail(-mu / sd);
+    let full = upper_tail((1.0 - mu) / sd);
+    let inside = (1.0 - black - full).max(0.0);
+    let fraction = 0.5 * inside + (scale - scale.floor()) * full;
+    let (mut mean, var) = (e - fraction, (e2 - e * e).max(0.0) + inside / 12.0);
+    if encoding.wrap {
+        // A full channel is written as 0.
+        mean -= 256.0 * full;
+        return (mean, var + 65536.0 * full * (1.0 - full));
+    }
+    (mean, var)
 }
 
 /// P(Z > x) for a standard normal Z.
@@ -205,6 +269,6 @@ mod tests {
         assert!((me - e).abs() < 0.05, "{me} {e}");
         assert!((mv / v - 1.0).abs() < 0.02, "{mv} {v}");
         let (se, sv) = smooth_moments(mu, sd, BOOK);
-        assert!((se - e).abs() < 0.2 && (sv / v - 1.0).abs() < 0.05, "{se} {sv}");
+        assert!((se - e).abs() < 0.05 && (sv / v - 1.0).abs() < 0.05, "{se} {sv}");
     }
 }

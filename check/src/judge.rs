@@ -88,9 +88,19 @@ pub fn sidak(tests: usize, alpha: f64) -> f64 {
 /// The z-score of each block of `side` × `side` pixels and channel, row-major by block.
 #[must_use]
 pub fn block_z(picture: &Picture, e: &Expected, side: u32) -> (u32, u32, Vec<[f64; 3]>) {
+    let (bw, bh, z, _) = blocks(picture, e, side);
+    (bw, bh, z)
+}
+
+/// Each block's z-score, and whether its noise is more than rounding's (only those count in
+/// the χ² of all blocks: a noiseless block that matches would dilute it).
+type Blocks = (u32, u32, Vec<[f64; 3]>, Vec<[bool; 3]>);
+
+fn blocks(picture: &Picture, e: &Expected, side: u32) -> Blocks {
     let (w, h) = (picture.width, picture.height);
     let (bw, bh) = (w.div_ceil(side), h.div_ceil(side));
     let mut sums = vec![[(0.0, 0.0); 3]; (bw * bh) as usize];
+    let mut noise = vec![[0.0; 3]; (bw * bh) as usize];
     for y in 0..h {
         for x in 0..w {
             let b = ((y / side) * bw + x / side) as usize;
@@ -99,6 +109,7 @@ pub fn block_z(picture: &Picture, e: &Expected, side: u32) -> (u32, u32, Vec<[f6
                 let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
                 sums[b][k].0 += d;
                 sums[b][k].1 += e.variance[p + k] + ROUNDING_VARIANCE;
+                noise[b][k] += e.variance[p + k];
             }
         }
     }
@@ -106,7 +117,12 @@ pub fn block_z(picture: &Picture, e: &Expected, side: u32) -> (u32, u32, Vec<[f6
         .iter()
         .map(|s| [0, 1, 2].map(|k| s[k].0 / s[k].1.sqrt()))
         .collect();
-    (bw, bh, z)
+    let counted = sums
+        .iter()
+        .zip(&noise)
+        .map(|(s, n)| [0, 1, 2].map(|k| n[k] > 0.5 * s[k].1))
+        .collect();
+    (bw, bh, z, counted)
 }
 
 /// Judges a sampled picture against the distribution expected of it.
@@ -131,7 +147,7 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
             let p = 3 * (y * w + x) as usize;
             for k in 0..3 {
                 let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
-                let z = d / (e.variance[p + k] + ROUNDING_VARIANCE).sqrt();
+                let z = d / (e.pixel_variance[p + k] + ROUNDING_VARIANCE).sqrt();
                 pixel_max = pixel_max.max(z.abs());
                 if z.abs() / pixel_limit > worst_ratio {
                     worst_ratio = z.abs() / pixel_limit;
@@ -148,7 +164,10 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
         }
     }
     if pixel_max >= pixel_limit {
-        failed.push(format!("a pixel |z| {pixel_max:.1} >= {pixel_limit:.1}"));
+        failed.push((
+            pixel_max / pixel_limit,
+            format!("a pixel |z| {pixel_max:.1} >= {pixel_limit:.1}"),
+        ));
     }
     // Blocks, small and large.
     let mut chi2 = 0.0;
@@ -156,11 +175,11 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
     let mut block_max = 0.0f64;
     let mut block_limit = 1.0;
     for side in BLOCKS {
-        let (bw, _, z) = block_z(picture, e, side);
+        let (bw, _, z, counted) = blocks(picture, e, side);
         let limit = sidak(3 * z.len(), ALPHA);
         for (b, zs) in z.iter().enumerate() {
             for (k, &zk) in zs.iter().enumerate() {
-                if side == BLOCKS[0] {
+                if side == BLOCKS[0] && counted[b][k] {
                     chi2 += zk * zk;
                     dof += 1;
                 }
@@ -184,17 +203,23 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
         }
         let max = z.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
         if max >= limit {
-            failed.push(format!("a {side}x{side} block |z| {max:.1} >= {limit:.1}"));
+            failed.push((
+                max / limit,
+                format!("a {side}x{side} block |z| {max:.1} >= {limit:.1}"),
+            ));
         }
     }
     // All small blocks together: Wilson–Hilferty's normal approximation of χ².
-    let k = dof as f64;
+    let k = dof.max(1) as f64;
     let wh = ((chi2 / k).cbrt() - (1.0 - 2.0 / (9.0 * k))) / (2.0 / (9.0 * k)).sqrt();
     let wh_limit = sidak(1, 2.0 * ALPHA);
     if wh >= wh_limit {
-        failed.push(format!(
-            "chi2/dof {:.2} over {dof} blocks (z {wh:.1} >= {wh_limit:.1})",
-            chi2 / k
+        failed.push((
+            wh / wh_limit,
+            format!(
+                "chi2/dof {:.2} over {dof} blocks (z {wh:.1} >= {wh_limit:.1})",
+                chi2 / k
+            ),
         ));
     }
     let pass = failed.is_empty();
@@ -204,7 +229,12 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
             chi2 / k
         )
     } else {
-        failed.join("; ")
+        // The test that failed by the widest margin decided it.
+        failed
+            .iter()
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|f| f.1.clone())
+            .unwrap_or_default()
     };
     Judgement {
         pass,

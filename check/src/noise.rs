@@ -25,7 +25,7 @@ pub fn estimate(picture: &Picture, m: &Moments, encoding: Encoding) -> Option<u3
     let ours = f64::from(m.samples.max(1));
     // Each usable channel's squared residual and one sample's variance in levels².
     let mut cells = Vec::new();
-    for (i, (mu, var)) in m.mean.iter().zip(&m.variance).enumerate() {
+    for (i, (mu, var)) in m.mean.iter().zip(&m.raw_variance).enumerate() {
         for k in 0..3 {
             let (mu, var) = (mu[k], var[k]);
             if !(0.01..0.99).contains(&mu) {

@@ -134,6 +134,7 @@ fn judge(picture: &Picture, scene: Scene, e: &Expected) -> Judgement {
 /// The expected picture under `change`, from the book's render or the change's own.
 fn expected_under(
     renders: &mut Renders<'_>,
+    book_expected: &Expected,
     change: Change,
     encoding: Encoding,
     samples: u32,
@@ -153,10 +154,10 @@ fn expected_under(
         ),
         Change::Wrap => book(renders, Encoding { wrap: true, ..encoding }, samples),
         Change::Samples(n) => book(renders, encoding, n),
-        Change::UpsideDown => flip(&book(renders, encoding, samples), true),
-        Change::Mirrored => flip(&book(renders, encoding, samples), false),
+        Change::UpsideDown => flip(book_expected, true),
+        Change::Mirrored => flip(book_expected, false),
         Change::Channels(order) => {
-            let e = book(renders, encoding, samples);
+            let e = book_expected.clone();
             let permute = |v: &[f64]| -> Vec<f64> {
                 v.chunks_exact(3)
                     .flat_map(|p| order.map(|k| p[k]))
@@ -165,6 +166,7 @@ fn expected_under(
             Expected {
                 mean: permute(&e.mean),
                 variance: permute(&e.variance),
+                pixel_variance: permute(&e.pixel_variance),
                 ..e
             }
         }
@@ -188,6 +190,7 @@ fn flip(e: &Expected, rows: bool) -> Expected {
     Expected {
         mean: at(&e.mean),
         variance: at(&e.variance),
+        pixel_variance: at(&e.pixel_variance),
         ..e.clone()
     }
 }
@@ -211,7 +214,7 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     };
     let encoding = book_encoding(scene, picture.maxval);
     let samples = stated.unwrap_or(1);
-    let book_expected = expected_under(&mut renders, Change::Book, encoding, samples);
+    let book_expected = expected(renders.get(Variant::default()), encoding, samples);
     let book = judge(picture, scene, &book_expected);
     let estimate = stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
     let mut notes = Vec::new();
@@ -252,8 +255,9 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
         all.push(mistake::samples(e, s));
     }
     let full = renders.ours;
+    let book_e = outcome.expected.clone();
     let rank = |renders: &mut Renders<'_>, m: &Mistake| {
-        let e = expected_under(renders, m.change, encoding, samples);
+        let e = expected_under(renders, &book_e, m.change, encoding, samples);
         judge(picture, scene, &e)
     };
     // A first look at every mistake, the rendered ones at few samples.
@@ -292,6 +296,12 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     let (explained, rest): (Vec<Ranked>, Vec<Ranked>) =
         ranked.into_iter().partition(|r| r.judgement.pass);
     outcome.explained = dedup(explained);
+    // The noise of a picture with another mistake says little about its sample count.
+    if let Some(best) = outcome.explained.first() {
+        if !matches!(best.mistake.change, Change::Samples(_)) {
+            outcome.notes.retain(|n| !n.starts_with("your image is as noisy"));
+        }
+    }
     if outcome.explained.is_empty() {
         // The nearest ones that at least halve the book's distance.
         outcome.nearest = dedup(
