@@ -9,6 +9,10 @@
 
 use crate::chapters::Moments;
 
+/// A channel at least this is full, for the wrapping mistake: the sky's blue, (1 − t) + t, is 1
+/// to within rounding in either program.
+const FULL: f64 = 1.0 - 1e-6;
+
 /// How linear colour became the learner's levels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Encoding {
@@ -34,6 +38,10 @@ impl Encoding {
     #[must_use]
     pub fn level(self, c: f64) -> f64 {
         let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+        // A channel full to rounding (the sky's blue is 1 ± an ulp) wraps in the learner's too.
+        if self.wrap && c >= FULL {
+            return 0.0;
+        }
         let q = (self.scale() * c.powf(self.power)).floor();
         if self.wrap && q >= 256.0 { q - 256.0 } else { q }
     }
@@ -50,10 +58,14 @@ pub struct Expected {
     pub mean: Vec<f64>,
     /// Variance of each channel's level.
     pub variance: Vec<f64>,
-    /// Variance of each channel's level allowing a full-brightness path that our samples had a
-    /// chance of 1 in their count to miss: for the test of single pixels, where one such path
+    /// Variance of each channel's level allowing a path of full contrast (black, or as bright as
+    /// the sky) that our samples had a chance of 1 in their count to miss: for the test of single pixels, where one such path
     /// decides.
     pub pixel_variance: Vec<f64>,
+    /// The learner's samples per pixel these describe.
+    pub samples: u32,
+    /// The file's largest level.
+    pub maxval: u32,
 }
 
 /// The distribution of the learner's levels, for a learner who took `samples` samples per pixel.
@@ -74,7 +86,8 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
                 let (e, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
                 let (_, v) = level_moments(mu[k], (var[k] * both).sqrt(), encoding);
                 let rare = if m.samples > 1 {
-                    (1.0 - mu[k]).max(0.0).powi(2) / ours
+                    // A path as bright as the sky or as dark as black.
+                    mu[k].max(1.0 - mu[k]).clamp(0.0, 1.0).powi(2) / ours
                 } else {
                     0.0
                 };
@@ -92,6 +105,8 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
         mean: flat(|t| t.0),
         variance: flat(|t| t.1),
         pixel_variance: flat(|t| t.2),
+        samples,
+        maxval: encoding.maxval,
     }
 }
 
@@ -128,7 +143,12 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let (mut e, mut e2) = (f64::from(lo), f64::from(lo) * f64::from(lo));
     let mut p_top = if hi == top && lo == top { 1.0 } else { 0.0 };
     for k in lo + 1..=hi {
-        let p = upper_tail((threshold(k) - mu) / sd);
+        let t = if encoding.wrap && k == 256 {
+            FULL
+        } else {
+            threshold(k)
+        };
+        let p = upper_tail((t - mu) / sd);
         e += p;
         e2 += f64::from(2 * k - 1) * p;
         if k == top {
@@ -187,7 +207,7 @@ fn smooth_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let norm = std::f64::consts::PI.sqrt();
     let (e, e2) = (e / norm, e2 / norm);
     let black = 1.0 - upper_tail(-mu / sd);
-    let full = upper_tail((1.0 - mu) / sd);
+    let full = upper_tail((if encoding.wrap { FULL } else { 1.0 } - mu) / sd);
     let inside = (1.0 - black - full).max(0.0);
     let fraction = 0.5 * inside + (scale - scale.floor()) * full;
     let (mut mean, var) = (e - fraction, (e2 - e * e).max(0.0) + inside / 12.0);

@@ -15,6 +15,14 @@ use crate::expect::{Expected, upper_tail};
 pub const ALPHA: f64 = 0.002;
 /// Small blocks (side, pixels), and large ones.
 pub const BLOCKS: [u32; 2] = [4, 16];
+/// The fewest samples per pixel at which single noisy pixels are tested: below, the mean of a
+/// pixel's skewed samples (a few bright paths among dark ones) is too far from normal for a
+/// normal threshold, and blocks (whose sums are nearer normal) judge alone.
+pub const PIXEL_SAMPLES: u32 = 50;
+/// A noisy pixel is tested only this many standard deviations clear of black and of full: near
+/// them the square root of gamma 2 turns a count of rare paths into a long tail.
+pub const PIXEL_CLEARANCE: f64 = 4.0;
+
 /// Variance added to every level: the one-level disagreements that float arithmetic (32-bit in
 /// the book's program, 64-bit here) makes at a level's edge.
 pub const ROUNDING_VARIANCE: f64 = 0.25;
@@ -146,8 +154,15 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
         for x in 0..w {
             let p = 3 * (y * w + x) as usize;
             for k in 0..3 {
+                let v = e.pixel_variance[p + k];
+                let sd = v.sqrt();
+                let normal = e.mean[p + k] - PIXEL_CLEARANCE * sd > 0.0
+                    && e.mean[p + k] + PIXEL_CLEARANCE * sd < f64::from(e.maxval);
+                if v > ROUNDING_VARIANCE && (e.samples < PIXEL_SAMPLES || !normal) {
+                    continue;
+                }
                 let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
-                let z = d / (e.pixel_variance[p + k] + ROUNDING_VARIANCE).sqrt();
+                let z = d / (v + ROUNDING_VARIANCE).sqrt();
                 pixel_max = pixel_max.max(z.abs());
                 if z.abs() / pixel_limit > worst_ratio {
                     worst_ratio = z.abs() / pixel_limit;

@@ -1,5 +1,7 @@
 // An independent check of chapters 1-5: the book's arithmetic in 32-bit floats, written from the
-// formulas in shared/book-scenes.md. Usage: book_ch01_05 CHAPTER [single] > image.ppm
+// formulas in shared/book-scenes.md. Usage: book_ch01_05 CHAPTER [single] [NX NY] > image.ppm
+// (200 x 100 unless NX NY are given). For the check tool's tests, a learner's mistakes in
+// writing the file are compile-time switches (LEARNER_* below), each changing one thing.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,11 +35,23 @@ static float nearest(V o, V d, V c, float r, float tmin, float tmax) {
 int main(int argc, char **argv) {
     int ch = argc > 1 ? std::atoi(argv[1]) : 1;
     bool single = argc > 2 && std::strcmp(argv[2], "single") == 0;
-    const int nx = 200, ny = 100;
+    int nx = 200, ny = 100;
+    if (argc >= 4 && std::atoi(argv[argc - 2]) > 0) {
+        nx = std::atoi(argv[argc - 2]);
+        ny = std::atoi(argv[argc - 1]);
+    }
     std::printf("P3\n%d %d\n255\n", nx, ny);
     V llc{-2, -1, -1}, hor{4, 0, 0}, ver{0, 2, 0}, org{0, 0, 0};
+#ifdef LEARNER_UPSIDE_DOWN
+    for (int j = 0; j < ny; j++) {
+#else
     for (int j = ny - 1; j >= 0; j--) {
+#endif
+#ifdef LEARNER_MIRRORED
+        for (int i = nx - 1; i >= 0; i--) {
+#else
         for (int i = 0; i < nx; i++) {
+#endif
             float u = float(i) / float(nx), v = float(j) / float(ny);
             V col{u, v, 0.2f};
             if (ch >= 3) {
@@ -72,6 +86,12 @@ int main(int argc, char **argv) {
                     }
                 }
             }
+#ifdef LEARNER_EARLY_GAMMA
+            col = V{std::sqrt(col.x), std::sqrt(col.y), std::sqrt(col.z)};
+#endif
+#ifdef LEARNER_BGR
+            col = V{col.z, col.y, col.x};
+#endif
             std::printf("%d %d %d\n", int(255.99f * col.x), int(255.99f * col.y),
                         int(255.99f * col.z));
         }

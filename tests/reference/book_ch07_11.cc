@@ -8,11 +8,17 @@
 // Prints, for each pixel from the top row down and left to right, the mean linear colour (before
 // gamma) and the unbiased sample variance of each channel: "r g b var_r var_g var_b".
 // Sums are kept in double so that the only float32 arithmetic is the book's own per sample.
+//
+// Compiled with -DIMAGE it prints instead the picture a learner's program writes, the book's P3
+// (gamma 2 and int(255.99 c); scene 6, chapter 6's antialiased normals, is linear), for the check
+// tool's tests. A learner's mistakes are compile-time switches there (see LEARNER_* below); each
+// changes one thing, written here independently of the check that must name it.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 static uint64_t state;
@@ -74,11 +80,35 @@ static bool hit(const std::vector<Ball> &w, V o, V d, float tmin, float tmax, Hi
 }
 
 static V sky(V d) {
+#ifdef LEARNER_RAW_SKY
+    float t = 0.5f * (d.y + 1.0f);
+#else
     float t = 0.5f * (unit(d).y + 1.0f);
+#endif
     return (1.0f - t) * V{1, 1, 1} + t * V{0.5f, 0.7f, 1.0f};
 }
 
 static V reflect(V v, V n) { return v - 2.0f * dot(v, n) * n; }
+
+// The diffuse bounce's offset from the normal: the book's point in the unit ball, or a
+// learner's point on the unit sphere (exact Lambertian) or hemisphere direction.
+static V diffuse(V n) {
+#if defined(LEARNER_LAMBERT)
+    return unit(in_unit_sphere());
+#elif defined(LEARNER_HEMISPHERE)
+    V d = unit(in_unit_sphere());
+    return (dot(d, n) < 0 ? -d : d) - n;
+#else
+    (void)n;
+    return in_unit_sphere();
+#endif
+}
+
+#ifdef LEARNER_ACNE
+static const float TMIN = 0.0f;
+#else
+static const float TMIN = 0.001f;
+#endif
 
 static bool refract(V v, V n, float ratio, V &out) {
     V u = unit(v);
@@ -98,8 +128,8 @@ static float schlick(float cosine, float n) {
 // Chapter 7: no depth limit, half the light kept per bounce.
 static V color7(const std::vector<Ball> &w, V o, V d) {
     Hit h;
-    if (!hit(w, o, d, 0.001f, 1e30f, h)) return sky(d);
-    V target = h.p + h.n + in_unit_sphere();
+    if (!hit(w, o, d, TMIN, 1e30f, h)) return sky(d);
+    V target = h.p + h.n + diffuse(h.n);
     return 0.5f * color7(w, h.p, target - h.p);
 }
 
@@ -107,7 +137,7 @@ static bool scatter(const Hit &h, V d, V &att, V &out) {
     const Ball &b = *h.b;
     if (b.kind == MATTE) {
         att = b.albedo;
-        out = h.p + h.n + in_unit_sphere() - h.p;
+        out = h.p + h.n + diffuse(h.n) - h.p;
         return true;
     }
     if (b.kind == METAL) {
@@ -136,7 +166,7 @@ static bool scatter(const Hit &h, V d, V &att, V &out) {
 
 static V color(const std::vector<Ball> &w, V o, V d, int depth) {
     Hit h;
-    if (!hit(w, o, d, 0.001f, 1e30f, h)) return sky(d);
+    if (!hit(w, o, d, TMIN, 1e30f, h)) return sky(d);
     V att, out;
     if (depth < 50 && scatter(h, d, att, out)) return att * color(w, h.p, out, depth + 1);
     return {0, 0, 0};
@@ -172,6 +202,54 @@ static std::vector<Ball> cover() {
     return w;
 }
 
+// The learner's file, top row first as the book writes it, with the learner's mistakes.
+static void write_image(const std::vector<V> &p, int nx, int ny, bool gamma) {
+#ifdef LEARNER_WRAP
+    std::printf("P6\n%d %d\n255\n", nx, ny);
+#else
+    std::printf("P3\n%d %d\n255\n", nx, ny);
+#endif
+    for (int y = 0; y < ny; y++) {
+        for (int x = 0; x < nx; x++) {
+#ifdef LEARNER_UPSIDE_DOWN
+            int row = ny - 1 - y;
+#else
+            int row = y;
+#endif
+#ifdef LEARNER_MIRRORED
+            int col = nx - 1 - x;
+#else
+            int col = x;
+#endif
+            V c = p[row * nx + col];
+            float ch[3] = {c.x, c.y, c.z};
+            int out[3];
+            for (int k = 0; k < 3; k++) {
+                float v = ch[k];
+#ifndef LEARNER_NO_GAMMA
+                if (gamma) v = std::sqrt(v);
+#endif
+#ifdef LEARNER_DOUBLE_GAMMA
+                v = std::sqrt(v);
+#endif
+#ifdef LEARNER_WRAP
+                out[k] = int(256 * v);
+#else
+                out[k] = int(255.99f * v);
+#endif
+            }
+#ifdef LEARNER_BGR
+            std::swap(out[0], out[2]);
+#endif
+#ifdef LEARNER_WRAP
+            for (int k = 0; k < 3; k++) std::putchar((unsigned char)out[k]);
+#else
+            std::printf("%d %d %d\n", out[0], out[1], out[2]);
+#endif
+        }
+    }
+}
+
 struct Cam { V origin, llc, hor, ver, u, v; float lens; };
 
 static Cam look(V from, V at, V vup, float vfov, float aspect, float aperture, float focus) {
@@ -189,9 +267,15 @@ int main(int argc, char **argv) {
     std::vector<Ball> w;
     V ground_c{0, -100.5f, -1};
     Cam cam{{0, 0, 0}, {-2, -1, -1}, {4, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 1, 0}, 0};
+#ifdef LEARNER_BOOK_ASPECT
+    // A learner who kept the book's 2:1 (3:2 for the cover) whatever nx and ny are.
+    float aspect = !std::strcmp(scene, "12") ? 1.5f : 2.0f;
+#else
     float aspect = float(nx) / float(ny);
+#endif
     bool ch7 = !std::strcmp(scene, "7");
-    if (ch7) {
+    bool ch6 = !std::strcmp(scene, "6");
+    if (ch6 || ch7) {
         w = {{{0, 0, -1}, 0.5f, NONE, {}, 0}, {ground_c, 100, NONE, {}, 0}};
     } else if (!std::strcmp(scene, "8")) {
         w = {{{0, 0, -1}, 0.5f, MATTE, {0.8f, 0.3f, 0.3f}, 0},
@@ -231,6 +315,7 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
+    std::vector<V> picture;
     for (int j = ny - 1; j >= 0; j--) {
         for (int i = 0; i < nx; i++) {
             double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
@@ -242,7 +327,13 @@ int main(int argc, char **argv) {
                 V off = rd.x * cam.u + rd.y * cam.v;
                 V o = cam.origin + off;
                 V d = cam.llc + u * cam.hor + v * cam.ver - cam.origin - off;
-                V c = ch7 ? color7(w, o, d) : color(w, o, d, 0);
+                V c;
+                if (ch6) {
+                    Hit h;
+                    c = hit(w, o, d, 0.0f, 1e30f, h) ? 0.5f * (h.n + V{1, 1, 1}) : sky(d);
+                } else {
+                    c = ch7 ? color7(w, o, d) : color(w, o, d, 0);
+                }
                 float ch[3] = {c.x, c.y, c.z};
                 for (int k = 0; k < 3; k++) { sum[k] += ch[k]; sq[k] += double(ch[k]) * ch[k]; }
             }
@@ -252,8 +343,15 @@ int main(int argc, char **argv) {
                 var[k] = (sq[k] - ns * m[k] * m[k]) / (ns - 1);
                 if (var[k] < 0) var[k] = 0;
             }
+#ifdef IMAGE
+            picture.push_back(V{float(m[0]), float(m[1]), float(m[2])});
+#else
             std::printf("%.9g %.9g %.9g %.9g %.9g %.9g\n", m[0], m[1], m[2], var[0], var[1],
                         var[2]);
+#endif
         }
     }
+#ifdef IMAGE
+    write_image(picture, nx, ny, !ch6);
+#endif
 }
