@@ -51,12 +51,38 @@ pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
                 maxval: 255,
                 ..book_encoding(scene, 255)
             };
-            let d: f64 = m
-                .mean
-                .iter()
-                .zip(&means)
-                .map(|(c, l)| (0..3).map(|k| (enc.level(c[k]) - l[k]).powi(2)).sum::<f64>())
-                .sum();
+            // The nearest of the picture as drawn and as the image-level mistakes change it, so
+            // an upside-down or channel-swapped picture is still found.
+            let levels: Vec<[f64; 3]> = m.mean.iter().map(|c| c.map(|v| enc.level(v))).collect();
+            let mut d = f64::MAX;
+            for (rows, cols) in [(false, false), (true, false), (false, true)] {
+                for order in [[0, 1, 2], [2, 1, 0], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1]] {
+                    let mut sum = 0.0;
+                    for y in 0..sh {
+                        for x in 0..sw {
+                            let sy = if rows { sh - 1 - y } else { y };
+                            let sx = if cols { sw - 1 - x } else { x };
+                            let ours = levels[(sy * sw + sx) as usize];
+                            let theirs = means[(y * sw + x) as usize];
+                            sum += (0..3).map(|k| (ours[order[k]] - theirs[k]).powi(2)).sum::<f64>();
+                        }
+                    }
+                    d = d.min(sum);
+                }
+            }
+            for power in [0.5, 2.0] {
+                let e = Encoding {
+                    power: enc.power * power,
+                    ..enc
+                };
+                let sum: f64 = m
+                    .mean
+                    .iter()
+                    .zip(&means)
+                    .map(|(c, l)| (0..3).map(|k| (e.level(c[k]) - l[k]).powi(2)).sum::<f64>())
+                    .sum();
+                d = d.min(sum);
+            }
             (scene, d / (3.0 * f64::from(sw * sh)))
         })
         .collect();

@@ -1,7 +1,7 @@
 //! Beyond the book: judging a picture against an expected one, with the noise.
 //!
 //! Noisy pictures (chapter 6 on) are tested three ways, each at a small chance of a false alarm:
-//! every pixel's z-score, every block's (the sum of its pixels' differences over its standard
+//! every noiseless pixel's z-score (the sky, flat colours), every block's (the sum of its pixels' differences over its standard
 //! deviation, at two block sizes), and the χ² of all small blocks together, which finds a bias
 //! too small for any one block (the exact Lambertian against the book's in-ball diffuse). The
 //! unsampled chapters 1 to 5 are compared exactly, allowing the one-level differences rounding
@@ -15,14 +15,6 @@ use crate::expect::{Expected, upper_tail};
 pub const ALPHA: f64 = 0.002;
 /// Small blocks (side, pixels), and large ones.
 pub const BLOCKS: [u32; 2] = [4, 16];
-/// The fewest samples per pixel at which single noisy pixels are tested: below, the mean of a
-/// pixel's skewed samples (a few bright paths among dark ones) is too far from normal for a
-/// normal threshold, and blocks (whose sums are nearer normal) judge alone.
-pub const PIXEL_SAMPLES: u32 = 50;
-/// A noisy pixel is tested only this many standard deviations clear of black and of full: near
-/// them the square root of gamma 2 turns a count of rare paths into a long tail.
-pub const PIXEL_CLEARANCE: f64 = 4.0;
-
 /// Variance added to every level: the one-level disagreements that float arithmetic (32-bit in
 /// the book's program, 64-bit here) makes at a level's edge.
 pub const ROUNDING_VARIANCE: f64 = 0.25;
@@ -154,11 +146,11 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
         for x in 0..w {
             let p = 3 * (y * w + x) as usize;
             for k in 0..3 {
+                // A noisy pixel is judged in its blocks only: its mean of a few rare bright
+                // (or dark) paths has a long tail that a normal threshold takes for a
+                // difference (measured: false alarms at 100 spp in chapters 9 and 10).
                 let v = e.pixel_variance[p + k];
-                let sd = v.sqrt();
-                let normal = e.mean[p + k] - PIXEL_CLEARANCE * sd > 0.0
-                    && e.mean[p + k] + PIXEL_CLEARANCE * sd < f64::from(e.maxval);
-                if v > ROUNDING_VARIANCE && (e.samples < PIXEL_SAMPLES || !normal) {
+                if v > ROUNDING_VARIANCE {
                     continue;
                 }
                 let d = f64::from(picture.levels[p + k]) - e.mean[p + k];

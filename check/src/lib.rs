@@ -31,9 +31,12 @@ const TRIED: usize = 3;
 pub fn check(picture: &Picture, request: &Request) -> Outcome {
     let near = detect::nearest(picture);
     let best = near[0];
-    let looks_like = |s: Scene| match s.scene_name() {
-        Some(name) => format!("this looks like chapter {}'s {name} scene", s.chapter()),
-        None => format!("this looks like chapter {}'s scene", s.chapter()),
+    let looks_like = |s: Scene| match (s, s.scene_name()) {
+        (Scene::Ch01 | Scene::Ch02, _) => {
+            "this looks like chapters 1 and 2's scene (they draw the same picture)".to_owned()
+        }
+        (_, Some(name)) => format!("this looks like chapter {}'s {name} scene", s.chapter()),
+        (_, None) => format!("this looks like chapter {}'s scene", s.chapter()),
     };
     if let Some(scene) = request.scene {
         let mut outcome = run::check_scene(picture, scene, request);
@@ -43,7 +46,8 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
         }
         return outcome;
     }
-    let mut first = None;
+    // The nearest scene that matches; else the nearest a mistake explains; else the nearest.
+    let mut tried = Vec::new();
     for &(scene, distance) in near.iter().take(TRIED) {
         if distance > 2.0 * best.1 + 4.0 {
             break;
@@ -53,7 +57,8 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
         if outcome.matches {
             return outcome;
         }
-        first.get_or_insert(outcome);
+        tried.push(outcome);
     }
-    first.expect("the nearest scene is always tried")
+    let explained = tried.iter().position(|o| o.fully_explained());
+    tried.swap_remove(explained.unwrap_or(0))
 }

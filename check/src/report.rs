@@ -33,13 +33,20 @@ pub fn explanations(o: &Outcome) -> Vec<String> {
         return Vec::new();
     }
     let line = |r: &crate::run::Ranked| format!("mistake: {}: {}", r.mistake.name, r.mistake.text);
-    if !o.explained.is_empty() {
-        return o.explained.iter().map(line).collect();
+    let mut out: Vec<String> = o.explained.iter().map(line).collect();
+    if o.fully_explained() {
+        return out;
     }
-    let mut out = vec![format!(
-        "unexplained: no mistake the check knows explains it; it differs most {}",
-        o.book.worst.describe()
-    )];
+    let what = if out.is_empty() {
+        "no mistake the check knows explains it"
+    } else {
+        "the mistake above explains most, not all, of it"
+    };
+    let worst = o.explained.first().map_or(&o.book, |r| &r.judgement).worst;
+    out.push(format!(
+        "unexplained: {what}; it differs most {}",
+        worst.describe()
+    ));
     for r in &o.nearest {
         out.push(format!("nearest {}", line(r)));
     }

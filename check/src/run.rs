@@ -59,13 +59,27 @@ pub struct Outcome {
     pub estimate: Option<u32>,
     /// Remarks for the verdict's parenthesis ("this looks like chapter 8's scene").
     pub notes: Vec<String>,
-    /// The mistakes that explain the picture, best first (empty on a match).
+    /// The mistakes that explain the picture, best first (empty on a match): those whose
+    /// picture matches it, or else those that explain most of the difference.
     pub explained: Vec<Ranked>,
-    /// The nearest mistakes when none explains it.
+    /// The nearest mistakes when none explains even most of it.
     pub nearest: Vec<Ranked>,
     /// The expected picture, for `--diff`.
     pub expected: Expected,
 }
+
+impl Outcome {
+    /// Whether a mistake's picture matches this one outright.
+    #[must_use]
+    pub fn fully_explained(&self) -> bool {
+        self.explained.first().is_some_and(|r| r.judgement.pass)
+    }
+}
+
+/// A mistake that is not matched outright still explains a picture if its distance is at most
+/// this fraction of the book's: the same mistake made in another precision (shadow acne in
+/// 32-bit floats is worse than in 64) is then still named.
+pub const MOSTLY: f64 = 0.1;
 
 /// The renders of one check, each made once.
 struct Renders<'a> {
@@ -255,10 +269,22 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
         all.push(mistake::samples(e, s));
     }
     let full = renders.ours;
+    let book_fit = if scene.book_samples().is_none() {
+        book.score
+    } else {
+        fit(picture, &outcome.expected, &outcome.expected)
+    };
     let book_e = outcome.expected.clone();
+    let exact = scene.book_samples().is_none();
     let rank = |renders: &mut Renders<'_>, m: &Mistake| {
         let e = expected_under(renders, &book_e, m.change, encoding, samples);
-        judge(picture, scene, &e)
+        let mut j = judge(picture, scene, &e);
+        if !exact {
+            // Ranked by how well the means fit, in the book's noise for all: a hypothesis
+            // rendered with fewer samples (or more noise) must not look better for its noise.
+            j.score = fit(picture, &e, &book_e);
+        }
+        j
     };
     // A first look at every mistake, the rendered ones at few samples.
     renders.ours = full.min(FIRST_LOOK);
@@ -296,22 +322,45 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     let (explained, rest): (Vec<Ranked>, Vec<Ranked>) =
         ranked.into_iter().partition(|r| r.judgement.pass);
     outcome.explained = dedup(explained);
+    let mut rest = rest;
+    if outcome.explained.is_empty() {
+        let (mostly, others): (Vec<Ranked>, Vec<Ranked>) = rest
+            .into_iter()
+            .partition(|r| {
+                // More noise explains any difference: only a change of the picture can.
+                !matches!(r.mistake.change, Change::Samples(_))
+                    && r.judgement.score <= MOSTLY * book_fit
+            });
+        outcome.explained = dedup(mostly);
+        rest = others;
+    }
     // The noise of a picture with another mistake says little about its sample count.
     if let Some(best) = outcome.explained.first() {
         if !matches!(best.mistake.change, Change::Samples(_)) {
             outcome.notes.retain(|n| !n.starts_with("your image is as noisy"));
         }
     }
-    if outcome.explained.is_empty() {
+    if !outcome.fully_explained() {
         // The nearest ones that at least halve the book's distance.
         outcome.nearest = dedup(
             rest.into_iter()
-                .filter(|r| r.judgement.score < 0.5 * book.score)
+                .filter(|r| r.judgement.score < 0.5 * book_fit)
                 .collect(),
         );
         outcome.nearest.truncate(3);
     }
     outcome
+}
+
+/// The mean χ² of small blocks of `e`'s means against the picture, in `book`'s variances.
+fn fit(picture: &Picture, e: &Expected, book: &Expected) -> f64 {
+    let same_noise = Expected {
+        variance: book.variance.clone(),
+        ..e.clone()
+    };
+    let (_, _, z) = crate::judge::block_z(picture, &same_noise, crate::judge::BLOCKS[0]);
+    let n = (3 * z.len()).max(1) as f64;
+    z.iter().flatten().map(|v| v * v).sum::<f64>() / n
 }
 
 /// One line per name: the best of each (the channel orders share one).
