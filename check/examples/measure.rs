@@ -7,8 +7,8 @@
 
 use check::chapters::{self, Variant};
 use check::{Request, Scene};
-use common::bug::Bug;
-use common::image::Gamma;
+use common::museum::bug::Bug;
+use common::book::image::Gamma;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;

@@ -7,18 +7,20 @@
 
 use crate::scene::Scene;
 use ch12_cover::scene::Layout;
-use common::background::background;
-use common::bug::{Bug, Exhibit};
-use common::bvh::Bvh;
-use common::camera::Camera;
-use common::hittable::{HitRecord, Hittable, HittableList};
-use common::material::{Material, Scatter};
-use common::random::{PixelRng, random_unit_vector};
-use common::ray::Ray;
-use common::render::{RenderSettings, Sampler, render};
-use common::sphere::Sphere;
-use common::trace::{MAX_DEPTH, T_MIN};
-use common::vec3::{Color, Point3};
+use common::book::background::background;
+use common::museum::bug::{Bug, Exhibit};
+use common::Bvh;
+use common::book::camera::Camera;
+use common::book::hittable::{HitRecord, Hittable, HittableList};
+use common::book::material::{Material, Scatter};
+use common::book::random::{PixelRng, random_unit_vector};
+use common::book::ray::Ray;
+use common::book::sampling::Sampler;
+use common::plumbing::render::{RenderSettings, render};
+use common::book::sphere::Sphere;
+use common::book::acne::T_MIN;
+use common::book::trace::MAX_DEPTH;
+use common::book::vec3::{Color, Point3};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// How a diffuse bounce picks its direction, the book's way or a tutorial's.

@@ -3,7 +3,7 @@
 
 use crate::chapters::{Bounce, Variant};
 use crate::scene::Scene;
-use common::bug::Bug;
+use common::museum::bug::Bug;
 
 /// What a hypothesis changes from the book's picture.
 #[derive(Clone, Copy, Debug, PartialEq)]

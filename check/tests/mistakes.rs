@@ -5,9 +5,9 @@
 mod support;
 
 use check::Scene;
-use common::bug::{Bug, Exhibit};
-use common::image::{Gamma, Image};
-use common::render::RenderSettings;
+use common::museum::bug::{Bug, Exhibit};
+use common::book::image::{Gamma, Image};
+use common::plumbing::render::RenderSettings;
 use support::{account, book_image, check, early_image, first_mistake, program_scene};
 
 fn named_first(file: &[u8], scene: Option<Scene>, samples: Option<u32>, name: &str) {
