@@ -28,6 +28,22 @@ while read -r -a words; do
   "${words[@]}"
 done <<<"$commands"
 
+# The check page shows the check tool's --diff pictures of images rendered above.
+checks=$(grep -h '^Checked by `cargo run --release -p check -- ' book/src/*.md |
+  sed -e 's/^Checked by `//' -e 's/`.*$//')
+if [ -n "$checks" ]; then
+  cargo build --release -p check
+  while read -r -a words; do
+    if [ "${words[*]:0:6}" != "cargo run --release -p check --" ]; then
+      echo "refusing to run: ${words[*]}" >&2
+      exit 1
+    fi
+    echo "+ ${words[*]}" >&2
+    # A picture that differs exits 1: that is the point of the page, not a failure.
+    "${words[@]}" || [ $? -eq 1 ]
+  done <<<"$checks"
+fi
+
 # The speed page shows the benchmark charts, copied from where `weekend-bench`'s `chart` writes
 # them (`cargo run --release -p weekend-bench --bin chart`, about 3 minutes).
 for chart in book/src/charts/*.png; do

@@ -6,6 +6,7 @@
 
 use common::book::diffuse::Diffuse;
 use common::book::image::Gamma;
+use common::museum::bug::Bug;
 use common::plumbing::render::{RenderSettings, Rendered};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -303,6 +304,7 @@ impl RenderCommand {
             "--seed",
             "--scene",
             "--diffuse",
+            "--bug",
         ];
         if let Some(flag) = self.flags.keys().find(|f| !known.contains(&f.as_str())) {
             panic!("{}: this test does not know the flag {flag}", self.package);
@@ -330,6 +332,11 @@ impl RenderCommand {
         assert!(
             !self.flags.contains_key("--diffuse") || self.package == "ch07-diffuse",
             "{}: --diffuse",
+            self.package
+        );
+        assert!(
+            !self.flags.contains_key("--bug") || self.package == "ch07-diffuse",
+            "{}: this test renders --bug for ch07-diffuse only",
             self.package
         );
         assert!(
@@ -370,8 +377,16 @@ impl RenderCommand {
                     Some("lambertian") => Diffuse::Lambertian,
                     Some(other) => panic!("ch07-diffuse: unknown --diffuse {other}"),
                 };
+                // The bug museum's chapter 7 exhibits (the check page shows acne).
+                let exhibit = self.flags.get("--bug").map(|name| {
+                    let bug = <Bug as clap::ValueEnum>::from_str(name, false)
+                        .unwrap_or_else(|_| panic!("ch07-diffuse: unknown --bug {name}"));
+                    assert_eq!(bug.chapter(), 7, "ch07-diffuse: --bug {name}");
+                    bug.shown()
+                });
                 let s = self.settings(ch07_diffuse::SIZE, Some(ch07_diffuse::SAMPLES));
-                two(ch07_diffuse::render_diffuse(diffuse, &s, None))
+                let gamma = exhibit.map_or(Gamma::Two, |e| e.gamma());
+                (ch07_diffuse::render_diffuse(diffuse, &s, exhibit), gamma)
             }
             "ch08-metal" => two(ch08_metal::render_metal(
                 &self.settings(ch08_metal::SIZE, Some(ch08_metal::SAMPLES)),
@@ -434,6 +449,14 @@ fn every_image_exists_is_shown_and_has_its_command() {
                 "{page}: shows {image}, which does not exist (run book/render-images.sh)"
             );
             assert!(shown.insert(name.to_string()), "{image} is shown twice");
+        }
+        for c in check_commands(&text).unwrap_or_else(|e| panic!("{page}: {e}")) {
+            let name = c.diff.strip_prefix("book/src/images/").unwrap().to_string();
+            assert!(
+                images.contains(&format!("images/{name}")),
+                "{page}: checks into {name} but does not show it"
+            );
+            assert!(commanded.insert(name.clone()), "{name} is made twice");
         }
         let commands = render_commands(&text).unwrap_or_else(|e| panic!("{page}: {e}"));
         for c in commands {
@@ -508,6 +531,86 @@ fn every_image_is_what_its_chapter_renders() {
         }
     }
     assert!(count >= 7);
+}
+
+// ---- the check tool's --diff pictures ----
+
+/// A `check` command a page prints under a `--diff` picture it shows.
+#[derive(Debug)]
+struct CheckCommand {
+    input: String,
+    chapter: Option<u32>,
+    scene: Option<String>,
+    samples: Option<u32>,
+    diff: String,
+}
+
+const CHECK_PREFIX: &str = "Checked by `cargo run --release -p check -- ";
+
+/// The check commands a page prints, each on a line of its own starting `Checked by`.
+fn check_commands(page: &str) -> Result<Vec<CheckCommand>, String> {
+    let mut out = Vec::new();
+    for line in page.lines().filter(|l| l.starts_with("Checked by")) {
+        let command = line
+            .strip_prefix(CHECK_PREFIX)
+            .and_then(|c| c.split_once('`'))
+            .map(|(c, _)| c)
+            .ok_or_else(|| format!("not a check command: {line}"))?;
+        let mut words = command.split_whitespace();
+        let input = words.next().ok_or("no input")?.to_string();
+        let mut flags = BTreeMap::new();
+        while let Some(flag) = words.next() {
+            let value = words.next().ok_or_else(|| format!("{flag} has no value"))?;
+            flags.insert(flag.to_string(), value.to_string());
+        }
+        let number = |f: &str| flags.get(f).map(|v| v.parse::<u32>().expect("a number"));
+        let diff = flags
+            .get("--diff")
+            .filter(|d| d.starts_with("book/src/images/") && d.ends_with(".png"))
+            .ok_or_else(|| format!("must write --diff book/src/images/NAME.png: {line}"))?
+            .clone();
+        out.push(CheckCommand {
+            input,
+            chapter: number("--chapter"),
+            scene: flags.get("--scene").cloned(),
+            samples: number("--samples"),
+            diff,
+        });
+    }
+    Ok(out)
+}
+
+#[test]
+fn every_diff_is_what_check_draws() {
+    let mut count = 0;
+    for (page, text) in pages() {
+        for c in check_commands(&text).unwrap() {
+            let bytes = fs::read(root().join(&c.input))
+                .unwrap_or_else(|e| panic!("{page}: {}: {e}", c.input));
+            let picture = check::decode(&bytes).unwrap();
+            let scene = c
+                .chapter
+                .map(|n| check::Scene::of_chapter(n, c.scene.as_deref()).unwrap());
+            let request = check::Request {
+                scene,
+                samples: c.samples,
+                progress: false,
+            };
+            let outcome = check::check(&picture, &request);
+            let (w, h, rgb) = check::diff::render(&picture, &outcome.expected);
+            let file = image::open(root().join(&c.diff))
+                .unwrap_or_else(|e| panic!("{page}: {}: {e}", c.diff))
+                .to_rgb8();
+            assert_eq!((file.width(), file.height()), (w, h), "{}: size", c.diff);
+            assert!(
+                file.as_raw() == &rgb,
+                "{page}: {} differs from what check draws (run book/render-images.sh)",
+                c.diff
+            );
+            count += 1;
+        }
+    }
+    assert!(count >= 3);
 }
 
 // ---- the checks themselves can fail ----
