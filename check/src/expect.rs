@@ -82,8 +82,13 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
         .zip(&m.raw_variance)
         .map(|((mu, var), raw)| {
             [0, 1, 2].map(|k| {
-                // The mean level from the learner's noise alone; its spread from both, robustly.
-                let (e, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
+                // The mean level from the learner's noise alone, less the bias our mean's own
+                // noise puts into it through the curve of gamma (a second-order correction:
+                // twice the level at the learner's noise less the level at both); its spread
+                // from both, robustly.
+                let (e_n, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
+                let (e_both, _) = level_moments(mu[k], (raw[k] * both).sqrt(), encoding);
+                let e = 2.0 * e_n - e_both;
                 let (_, v) = level_moments(mu[k], (var[k] * both).sqrt(), encoding);
                 let rare = if m.samples > 1 {
                     // A path as bright as the sky or as dark as black.

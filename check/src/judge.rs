@@ -108,7 +108,7 @@ fn blocks(picture: &Picture, e: &Expected, side: u32) -> Blocks {
             for k in 0..3 {
                 let d = f64::from(picture.levels[p + k]) - e.mean[p + k];
                 sums[b][k].0 += d;
-                sums[b][k].1 += e.variance[p + k] + ROUNDING_VARIANCE;
+                sums[b][k].1 += e.pixel_variance[p + k] + ROUNDING_VARIANCE;
                 noise[b][k] += e.variance[p + k];
             }
         }
