@@ -7,8 +7,8 @@
 
 use check::chapters::{self, Variant};
 use check::{Request, Scene};
-use common::museum::bug::Bug;
 use common::book::image::Gamma;
+use common::museum::bug::Bug;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -29,7 +29,14 @@ fn program(dir: &Path, defines: &[&str]) -> PathBuf {
     exe
 }
 
-fn cpp(dir: &Path, defines: &[&str], scene: &str, size: (u32, u32), spp: u32, seed: u64) -> Vec<u8> {
+fn cpp(
+    dir: &Path,
+    defines: &[&str],
+    scene: &str,
+    size: (u32, u32),
+    spp: u32,
+    seed: u64,
+) -> Vec<u8> {
     let mut all = vec!["IMAGE"];
     all.extend_from_slice(defines);
     let out = Command::new(program(dir, &all))
@@ -63,7 +70,11 @@ fn exhibit_image(scene: Scene, bug: Bug, fixed: bool, seed: u64) -> Vec<u8> {
         },
         &s,
     );
-    let pixels = m.mean.iter().map(|c| common::Color::new(c[0], c[1], c[2])).collect();
+    let pixels = m
+        .mean
+        .iter()
+        .map(|c| common::Color::new(c[0], c[1], c[2]))
+        .collect();
     let image = common::Image::from_pixels(200, 100, pixels);
     let mut out = Vec::new();
     image.write_ppm(&mut out, e.gamma()).unwrap();
@@ -71,8 +82,14 @@ fn exhibit_image(scene: Scene, bug: Bug, fixed: bool, seed: u64) -> Vec<u8> {
 }
 
 fn main() {
-    let args: Vec<u64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();
-    let (per_scene, per_mistake) = (args.first().copied().unwrap_or(25), args.get(1).copied().unwrap_or(10));
+    let args: Vec<u64> = std::env::args()
+        .skip(1)
+        .map(|a| a.parse().unwrap())
+        .collect();
+    let (per_scene, per_mistake) = (
+        args.first().copied().unwrap_or(25),
+        args.get(1).copied().unwrap_or(10),
+    );
     let dir = tempfile::tempdir().unwrap();
     let dir = dir.path();
     // False alarms.
@@ -89,7 +106,11 @@ fn main() {
     ];
     let (mut alarms, mut trials) = (0, 0);
     for (name, scene) in scenes {
-        let (size, spp) = if scene == Scene::Ch12 { ((300, 200), 10) } else { ((200, 100), 100) };
+        let (size, spp) = if scene == Scene::Ch12 {
+            ((300, 200), 10)
+        } else {
+            ((200, 100), 100)
+        };
         let mut here = 0;
         for seed in 0..per_scene {
             let o = judge(&cpp(dir, &[], name, size, spp, 1000 + seed), None);
@@ -119,18 +140,33 @@ fn main() {
     for (define, scene, name) in cpp_mistakes {
         let (mut differs, mut first) = (0, 0);
         for seed in 0..per_mistake {
-            let o = judge(&cpp(dir, &[define], scene, (200, 100), 100, 2000 + seed), None);
+            let o = judge(
+                &cpp(dir, &[define], scene, (200, 100), 100, 2000 + seed),
+                None,
+            );
             differs += u32::from(!o.matches);
             first += u32::from(o.explained.first().map(|r| r.mistake.name) == Some(name));
         }
-        println!("power, {name} (C++ -D{define}, scene {scene}): differs {differs}/{per_mistake}, named first {first}/{per_mistake}");
+        println!(
+            "power, {name} (C++ -D{define}, scene {scene}): differs {differs}/{per_mistake}, named first {first}/{per_mistake}"
+        );
     }
     let exhibits = [
         (Scene::Ch08, Bug::FuzzAbsorbed, true, "fuzz-absorbed"),
-        (Scene::Ch09, Bug::GlassAttenuation, false, "glass-attenuation"),
+        (
+            Scene::Ch09,
+            Bug::GlassAttenuation,
+            false,
+            "glass-attenuation",
+        ),
         (Scene::Ch09, Bug::NeverReflects, false, "never-reflects"),
         (Scene::Ch09, Bug::LeavingSchlick, true, "leaving-schlick"),
-        (Scene::Ch11, Bug::DefocusFromCentre, false, "defocus-from-centre"),
+        (
+            Scene::Ch11,
+            Bug::DefocusFromCentre,
+            false,
+            "defocus-from-centre",
+        ),
     ];
     for (scene, bug, fixed, name) in exhibits {
         let (mut differs, mut first) = (0, 0);
@@ -140,7 +176,10 @@ fn main() {
             first += u32::from(o.explained.first().map(|r| r.mistake.name) == Some(name));
         }
         let side = if fixed { "--fix" } else { "--bug" };
-        println!("power, {name} (chapter {} {side}): differs {differs}/{per_mistake}, named first {first}/{per_mistake}", scene.chapter());
+        println!(
+            "power, {name} (chapter {} {side}): differs {differs}/{per_mistake}, named first {first}/{per_mistake}",
+            scene.chapter()
+        );
     }
     let (mut differs, mut first) = (0, 0);
     for seed in 0..per_mistake {
@@ -148,19 +187,49 @@ fn main() {
         differs += u32::from(!o.matches);
         first += u32::from(o.explained.first().map(|r| r.mistake.name) == Some("fewer-samples"));
     }
-    println!("power, fewer-samples (C++ at 10 spp, scene 9): differs {differs}/{per_mistake}, named first {first}/{per_mistake}");
+    println!(
+        "power, fewer-samples (C++ at 10 spp, scene 9): differs {differs}/{per_mistake}, named first {first}/{per_mistake}"
+    );
     // Time, one after another, with and without --chapter.
     let _ = Gamma::Two;
     for (label, bytes, scene) in [
-        ("200x100 ch09, correct, no --chapter", cpp(dir, &[], "9", (200, 100), 100, 5), None),
-        ("200x100 ch09, correct, --chapter 9", cpp(dir, &[], "9", (200, 100), 100, 5), Some(Scene::Ch09)),
-        ("200x100 ch09, upside down, no --chapter", cpp(dir, &["LEARNER_UPSIDE_DOWN"], "9", (200, 100), 100, 5), None),
-        ("200x100 ch07, exact Lambertian, --chapter 7", cpp(dir, &["LEARNER_LAMBERT"], "7", (200, 100), 100, 5), Some(Scene::Ch07)),
-        ("300x200 cover, correct, no --chapter", cpp(dir, &[], "12", (300, 200), 10, 5), None),
-        ("300x200 cover, acne, --chapter 12", cpp(dir, &["LEARNER_ACNE"], "12", (300, 200), 10, 5), Some(Scene::Ch12)),
+        (
+            "200x100 ch09, correct, no --chapter",
+            cpp(dir, &[], "9", (200, 100), 100, 5),
+            None,
+        ),
+        (
+            "200x100 ch09, correct, --chapter 9",
+            cpp(dir, &[], "9", (200, 100), 100, 5),
+            Some(Scene::Ch09),
+        ),
+        (
+            "200x100 ch09, upside down, no --chapter",
+            cpp(dir, &["LEARNER_UPSIDE_DOWN"], "9", (200, 100), 100, 5),
+            None,
+        ),
+        (
+            "200x100 ch07, exact Lambertian, --chapter 7",
+            cpp(dir, &["LEARNER_LAMBERT"], "7", (200, 100), 100, 5),
+            Some(Scene::Ch07),
+        ),
+        (
+            "300x200 cover, correct, no --chapter",
+            cpp(dir, &[], "12", (300, 200), 10, 5),
+            None,
+        ),
+        (
+            "300x200 cover, acne, --chapter 12",
+            cpp(dir, &["LEARNER_ACNE"], "12", (300, 200), 10, 5),
+            Some(Scene::Ch12),
+        ),
     ] {
         let start = Instant::now();
         let o = judge(&bytes, scene);
-        println!("time, {label}: {:.2} s ({})", start.elapsed().as_secs_f64(), if o.matches { "matches" } else { "differs" });
+        println!(
+            "time, {label}: {:.2} s ({})",
+            start.elapsed().as_secs_f64(),
+            if o.matches { "matches" } else { "differs" }
+        );
     }
 }

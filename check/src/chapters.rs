@@ -7,20 +7,20 @@
 
 use crate::scene::Scene;
 use ch12_cover::scene::Layout;
-use common::book::background::background;
-use common::museum::bug::{Bug, Exhibit};
 use common::Bvh;
+use common::book::acne::T_MIN;
+use common::book::background::background;
 use common::book::camera::Camera;
 use common::book::hittable::{HitRecord, Hittable, HittableList};
 use common::book::material::{Material, Scatter};
 use common::book::random::{PixelRng, random_unit_vector};
 use common::book::ray::Ray;
 use common::book::sampling::Sampler;
-use common::plumbing::render::{RenderSettings, render};
 use common::book::sphere::Sphere;
-use common::book::acne::T_MIN;
 use common::book::trace::MAX_DEPTH;
 use common::book::vec3::{Color, Point3};
+use common::museum::bug::{Bug, Exhibit};
+use common::plumbing::render::{RenderSettings, render};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// How a diffuse bounce picks its direction, the book's way or a tutorial's.
@@ -141,7 +141,13 @@ pub fn moments(scene: Scene, variant: Variant, settings: &RenderSettings) -> Mom
 /// Δ²/samples, where Δ² is the largest spread seen within 3 pixels (a neighbour's variance plus
 /// its squared difference in mean): a path of that contrast, with a chance of 1/samples that
 /// ours missed.
-fn regularise(mean: &[[f64; 3]], raw: &[[f64; 3]], w: usize, h: usize, samples: f64) -> Vec<[f64; 3]> {
+fn regularise(
+    mean: &[[f64; 3]],
+    raw: &[[f64; 3]],
+    w: usize,
+    h: usize,
+    samples: f64,
+) -> Vec<[f64; 3]> {
     let mut out = raw.to_vec();
     for y in 0..h {
         for x in 0..w {

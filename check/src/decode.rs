@@ -202,7 +202,8 @@ mod tests {
 
     #[test]
     fn plain_ppm_with_comments_and_another_maxval() {
-        let p = decode(b"P3\n# made by hand\n2 1 # width height\n100\n0 50 100  100 0 7\n").unwrap();
+        let p =
+            decode(b"P3\n# made by hand\n2 1 # width height\n100\n0 50 100  100 0 7\n").unwrap();
         assert_eq!((p.width, p.height, p.maxval), (2, 1, 100));
         assert_eq!(p.levels, vec![0, 50, 100, 100, 0, 7]);
     }

@@ -56,7 +56,14 @@ pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
             let levels: Vec<[f64; 3]> = m.mean.iter().map(|c| c.map(|v| enc.level(v))).collect();
             let mut d = f64::MAX;
             for (rows, cols) in [(false, false), (true, false), (false, true)] {
-                for order in [[0, 1, 2], [2, 1, 0], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1]] {
+                for order in [
+                    [0, 1, 2],
+                    [2, 1, 0],
+                    [0, 2, 1],
+                    [1, 0, 2],
+                    [1, 2, 0],
+                    [2, 0, 1],
+                ] {
                     let mut sum = 0.0;
                     for y in 0..sh {
                         for x in 0..sw {
@@ -64,7 +71,9 @@ pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
                             let sx = if cols { sw - 1 - x } else { x };
                             let ours = levels[(sy * sw + sx) as usize];
                             let theirs = means[(y * sw + x) as usize];
-                            sum += (0..3).map(|k| (ours[order[k]] - theirs[k]).powi(2)).sum::<f64>();
+                            sum += (0..3)
+                                .map(|k| (ours[order[k]] - theirs[k]).powi(2))
+                                .sum::<f64>();
                         }
                     }
                     d = d.min(sum);

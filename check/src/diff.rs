@@ -126,7 +126,11 @@ pub fn render(picture: &Picture, expected: &Expected) -> (u32, u32, Vec<u8>) {
     let zoom = (120 / w.max(1)).clamp(1, 8);
     let (pw, ph) = (w * zoom, h * zoom);
     let mut canvas = Canvas::new(3 * pw + 2 * GAP, ph + LEGEND);
-    let to8 = |v: f64| (v * 255.0 / f64::from(picture.maxval)).round().clamp(0.0, 255.0) as u8;
+    let to8 = |v: f64| {
+        (v * 255.0 / f64::from(picture.maxval))
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
     let side = BLOCKS[0];
     let (bw, _, z) = block_z(picture, expected, side);
     let limit = sidak(3 * z.len(), ALPHA);
@@ -175,8 +179,8 @@ pub fn write(path: &Path, picture: &Picture, expected: &Expected) -> Result<(), 
         _ => Path::new("."),
     };
     let name = path.display();
-    let mut file = tempfile::NamedTempFile::new_in(dir)
-        .map_err(|e| format!("cannot write {name}: {e}"))?;
+    let mut file =
+        tempfile::NamedTempFile::new_in(dir).map_err(|e| format!("cannot write {name}: {e}"))?;
     PngEncoder::new(std::io::BufWriter::new(file.as_file_mut()))
         .write_image(&rgb, w, h, image::ExtendedColorType::Rgb8)
         .map_err(|e| format!("cannot write {name}: {e}"))?;

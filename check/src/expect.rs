@@ -43,7 +43,11 @@ impl Encoding {
             return 0.0;
         }
         let q = (self.scale() * c.powf(self.power)).floor();
-        if self.wrap && q >= 256.0 { q - 256.0 } else { q }
+        if self.wrap && q >= 256.0 {
+            q - 256.0
+        } else {
+            q
+        }
     }
 }
 
@@ -118,15 +122,12 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
 /// Mean and variance of the level of a channel whose mean colour is normal(mu, sd²).
 #[must_use]
 pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
-    if !(sd > 1e-12) {
+    // Also a NaN spread: no noise to speak of.
+    if sd.is_nan() || sd <= 1e-12 {
         return (encoding.level(mu), 0.0);
     }
     let scale = encoding.scale();
-    let top = if encoding.wrap {
-        256
-    } else {
-        encoding.maxval
-    };
+    let top = if encoding.wrap { 256 } else { encoding.maxval };
     let level_of = |c: f64| scale * c.clamp(0.0, 1.0).powf(encoding.power);
     let lo = level_of(mu - 6.0 * sd).floor().max(0.0) as u32;
     let hi = (level_of(mu + 6.0 * sd).ceil() as u32).min(top);
@@ -138,9 +139,9 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let threshold = |k: u32| {
         let x = f64::from(k) / scale;
         match encoding.power {
-            p if p == 1.0 => x,
-            p if p == 0.5 => x * x,
-            p if p == 0.25 => (x * x) * (x * x),
+            1.0 => x,
+            0.5 => x * x,
+            0.25 => (x * x) * (x * x),
             p => x.powf(1.0 / p),
         }
     };
@@ -279,7 +280,9 @@ mod tests {
         let (mu, sd) = (0.2, 0.03);
         let mut state = 1u64;
         let mut uniform = || {
-            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
             ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
         };
         let (mut s, mut s2, n) = (0.0, 0.0, 200_000);
@@ -289,11 +292,17 @@ mod tests {
             s += q;
             s2 += q * q;
         }
-        let (e, v) = (s / f64::from(n), s2 / f64::from(n) - (s / f64::from(n)).powi(2));
+        let (e, v) = (
+            s / f64::from(n),
+            s2 / f64::from(n) - (s / f64::from(n)).powi(2),
+        );
         let (me, mv) = level_moments(mu, sd, BOOK);
         assert!((me - e).abs() < 0.05, "{me} {e}");
         assert!((mv / v - 1.0).abs() < 0.02, "{mv} {v}");
         let (se, sv) = smooth_moments(mu, sd, BOOK);
-        assert!((se - e).abs() < 0.05 && (sv / v - 1.0).abs() < 0.05, "{se} {sv}");
+        assert!(
+            (se - e).abs() < 0.05 && (sv / v - 1.0).abs() < 0.05,
+            "{se} {sv}"
+        );
     }
 }

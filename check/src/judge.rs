@@ -43,7 +43,10 @@ impl Place {
         let side = if self.z > 0.0 { "lighter" } else { "darker" };
         let ch = ["red", "green", "blue"][self.channel];
         if self.x1 - self.x0 == 1 && self.y1 - self.y0 == 1 {
-            format!("at pixel ({}, {}) from the top left, {ch} {side}", self.x0, self.y0)
+            format!(
+                "at pixel ({}, {}) from the top left, {ch} {side}",
+                self.x0, self.y0
+            )
         } else {
             format!(
                 "in pixels x {}-{}, y {}-{} from the top left, {ch} {side}",

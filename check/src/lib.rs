@@ -40,7 +40,10 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
     };
     if let Some(scene) = request.scene {
         let mut outcome = run::check_scene(picture, scene, request);
-        let given = near.iter().find(|(s, _)| *s == scene).map_or(f64::MAX, |n| n.1);
+        let given = near
+            .iter()
+            .find(|(s, _)| *s == scene)
+            .map_or(f64::MAX, |n| n.1);
         if best.0 != scene && best.1 < 0.5 * given && !outcome.matches {
             outcome.notes.insert(0, looks_like(best.0));
         }

@@ -65,10 +65,16 @@ fn run(args: &Args) -> Result<bool, String> {
         Some(n) => Some(Scene::of_chapter(n, args.scene.as_deref())?),
         None => None,
     };
-    if let Some(d) = &args.diff {
-        if d.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase) != Some("png".into()) {
-            return Err(format!("--diff {}: the diff is written as PNG; name it .png", d.display()));
-        }
+    let png = |d: &PathBuf| {
+        d.extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+    };
+    if let Some(d) = args.diff.as_ref().filter(|d| !png(d)) {
+        return Err(format!(
+            "--diff {}: the diff is written as PNG; name it .png",
+            d.display()
+        ));
     }
     let bytes = decode::read_input(file)?;
     let name = file.display().to_string();

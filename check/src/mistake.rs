@@ -41,7 +41,10 @@ pub struct Mistake {
 
 /// Every name the check may give, with what it means in general, for `check --list`.
 pub const NAMES: [(&str, &str); 19] = [
-    ("acne", "the bug museum's shadow acne (t_min = 0), chapter 7"),
+    (
+        "acne",
+        "the bug museum's shadow acne (t_min = 0), chapter 7",
+    ),
     ("no-gamma", "the bug museum's missing gamma 2, chapter 7"),
     (
         "cos3-diffuse",
@@ -51,24 +54,57 @@ pub const NAMES: [(&str, &str); 19] = [
         "fuzz-absorbed",
         "fuzzed reflections below the surface redrawn where the book absorbs them, chapter 8",
     ),
-    ("glass-attenuation", "the first glass listing's attenuation (1, 1, 0), chapter 9"),
-    ("never-reflects", "glass that refracts or absorbs but never reflects, chapter 9"),
+    (
+        "glass-attenuation",
+        "the first glass listing's attenuation (1, 1, 0), chapter 9",
+    ),
+    (
+        "never-reflects",
+        "glass that refracts or absorbs but never reflects, chapter 9",
+    ),
     (
         "leaving-schlick",
         "Schlick's cosine of the outside angle where the book uses eta cos(theta), chapter 9",
     ),
-    ("defocus-from-centre", "defocus rays starting at the camera centre, chapter 11"),
-    ("hemisphere-diffuse", "diffuse bounces uniform in the hemisphere, chapter 7"),
-    ("sky-without-unit-vector", "the sky blended on the raw direction, chapter 3"),
+    (
+        "defocus-from-centre",
+        "defocus rays starting at the camera centre, chapter 11",
+    ),
+    (
+        "hemisphere-diffuse",
+        "diffuse bounces uniform in the hemisphere, chapter 7",
+    ),
+    (
+        "sky-without-unit-vector",
+        "the sky blended on the raw direction, chapter 3",
+    ),
     ("upside-down", "rows written bottom first, chapter 1"),
     ("mirrored", "columns written right to left, chapter 1"),
-    ("channel-order", "channels written in another order than r g b, chapter 1"),
+    (
+        "channel-order",
+        "channels written in another order than r g b, chapter 1",
+    ),
     ("double-gamma", "gamma 2 applied twice, chapter 7"),
-    ("early-gamma", "gamma applied before the book does (chapters 1 to 6 write linear colour)"),
-    ("wrap", "int(256*c) without a clamp: full channels wrap to black, chapter 1"),
-    ("wrong-aspect", "the camera sized for another aspect than the book's way, chapters 3 and 10"),
-    ("fewer-samples", "fewer samples per pixel than the book's (noisier), chapter 6"),
-    ("more-samples", "more samples per pixel than the book's (smoother), chapter 6"),
+    (
+        "early-gamma",
+        "gamma applied before the book does (chapters 1 to 6 write linear colour)",
+    ),
+    (
+        "wrap",
+        "int(256*c) without a clamp: full channels wrap to black, chapter 1",
+    ),
+    (
+        "wrong-aspect",
+        "the camera sized for another aspect than the book's way, chapters 3 and 10",
+    ),
+    (
+        "fewer-samples",
+        "fewer samples per pixel than the book's (noisier), chapter 6",
+    ),
+    (
+        "more-samples",
+        "more samples per pixel than the book's (smoother), chapter 6",
+    ),
 ];
 
 fn render(name: &'static str, text: &str, variant: Variant) -> Mistake {

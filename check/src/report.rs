@@ -58,7 +58,9 @@ pub fn explanations(o: &Outcome) -> Vec<String> {
 pub fn list() -> String {
     let mut out = String::from("chapters and scenes (--chapter N [--scene NAME]):\n");
     for s in Scene::ALL {
-        let scene = s.scene_name().map_or(String::new(), |n| format!(" --scene {n}"));
+        let scene = s
+            .scene_name()
+            .map_or(String::new(), |n| format!(" --scene {n}"));
         let samples = s
             .book_samples()
             .map_or("exact".to_owned(), |n| format!("{n} spp"));

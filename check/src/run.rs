@@ -153,11 +153,19 @@ fn expected_under(
     encoding: Encoding,
     samples: u32,
 ) -> Expected {
-    let book = |r: &mut Renders<'_>, enc: Encoding, n: u32| expected(r.get(Variant::default()), enc, n);
+    let book =
+        |r: &mut Renders<'_>, enc: Encoding, n: u32| expected(r.get(Variant::default()), enc, n);
     match change {
         Change::Book => book(renders, encoding, samples),
         Change::Render(v) => expected(renders.get(v), encoding, samples),
-        Change::NoGamma => book(renders, Encoding { power: 1.0, ..encoding }, samples),
+        Change::NoGamma => book(
+            renders,
+            Encoding {
+                power: 1.0,
+                ..encoding
+            },
+            samples,
+        ),
         Change::ExtraGamma => book(
             renders,
             Encoding {
@@ -166,7 +174,14 @@ fn expected_under(
             },
             samples,
         ),
-        Change::Wrap => book(renders, Encoding { wrap: true, ..encoding }, samples),
+        Change::Wrap => book(
+            renders,
+            Encoding {
+                wrap: true,
+                ..encoding
+            },
+            samples,
+        ),
         Change::Samples(n) => book(renders, encoding, n),
         Change::UpsideDown => flip(book_expected, true),
         Change::Mirrored => flip(book_expected, false),
@@ -215,10 +230,12 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     let stated = request.samples.or(scene.book_samples());
     let ours = stated.map_or(1, |n| n.clamp(FEWEST_SAMPLES, MOST_SAMPLES));
     let candidates = mistake::candidates(scene, picture.width, picture.height, picture.maxval);
-    let distinct_renders = 1 + SECOND_LOOK + candidates
-        .iter()
-        .filter(|m| matches!(m.change, Change::Render(_)))
-        .count();
+    let distinct_renders = 1
+        + SECOND_LOOK
+        + candidates
+            .iter()
+            .filter(|m| matches!(m.change, Change::Render(_)))
+            .count();
     let mut renders = Renders {
         picture,
         scene,
@@ -230,7 +247,8 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     let samples = stated.unwrap_or(1);
     let book_expected = expected(renders.get(Variant::default()), encoding, samples);
     let book = judge(picture, scene, &book_expected);
-    let estimate = stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
+    let estimate =
+        stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
     let mut notes = Vec::new();
     let (bw, bh) = scene.book_size();
     if (picture.width, picture.height) != (bw, bh) {
@@ -324,21 +342,21 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     outcome.explained = dedup(explained);
     let mut rest = rest;
     if outcome.explained.is_empty() {
-        let (mostly, others): (Vec<Ranked>, Vec<Ranked>) = rest
-            .into_iter()
-            .partition(|r| {
-                // More noise explains any difference: only a change of the picture can.
-                !matches!(r.mistake.change, Change::Samples(_))
-                    && r.judgement.score <= MOSTLY * book_fit
-            });
+        let (mostly, others): (Vec<Ranked>, Vec<Ranked>) = rest.into_iter().partition(|r| {
+            // More noise explains any difference: only a change of the picture can.
+            !matches!(r.mistake.change, Change::Samples(_))
+                && r.judgement.score <= MOSTLY * book_fit
+        });
         outcome.explained = dedup(mostly);
         rest = others;
     }
     // The noise of a picture with another mistake says little about its sample count.
-    if let Some(best) = outcome.explained.first() {
-        if !matches!(best.mistake.change, Change::Samples(_)) {
-            outcome.notes.retain(|n| !n.starts_with("your image is as noisy"));
-        }
+    if let Some(best) = outcome.explained.first()
+        && !matches!(best.mistake.change, Change::Samples(_))
+    {
+        outcome
+            .notes
+            .retain(|n| !n.starts_with("your image is as noisy"));
     }
     if !outcome.fully_explained() {
         // The nearest ones that at least halve the book's distance.

@@ -138,7 +138,6 @@ impl Scene {
     }
 
     /// The chapter's scene without `--scene`: the chapter's last picture.
-    #[must_use]
     pub fn of_chapter(chapter: u32, scene: Option<&str>) -> Result<Scene, String> {
         let of: Vec<Scene> = Scene::ALL
             .into_iter()

@@ -23,10 +23,16 @@ fn text(b: &[u8]) -> String {
 fn a_match_a_difference_and_the_list() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("good.ppm"), early_image(&["4"], &[])).unwrap();
-    let out = run(dir.path(), &["good.ppm", "--chapter", "4", "--diff", "d.png"]);
+    let out = run(
+        dir.path(),
+        &["good.ppm", "--chapter", "4", "--diff", "d.png"],
+    );
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
-    assert!(stdout.starts_with("good.ppm: matches ch04-sphere ("), "{stdout}");
+    assert!(
+        stdout.starts_with("good.ppm: matches ch04-sphere ("),
+        "{stdout}"
+    );
     assert_eq!(stdout.lines().count(), 1);
     // The diff: three panels of 200 pixels and two gaps, over a legend.
     let diff = image::open(dir.path().join("d.png")).unwrap();
@@ -38,13 +44,22 @@ fn a_match_a_difference_and_the_list() {
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
     let lines: Vec<&str> = stdout.lines().collect();
-    assert!(lines[0].starts_with("bad.ppm: differs from ch09-dielectric: "), "{stdout}");
+    assert!(
+        lines[0].starts_with("bad.ppm: differs from ch09-dielectric: "),
+        "{stdout}"
+    );
     assert!(lines[1].starts_with("mistake: upside-down: "), "{stdout}");
 
     let out = run(dir.path(), &["--list"]);
     assert_eq!(out.status.code(), Some(0));
     let list = text(&out.stdout);
-    for name in ["--chapter 10 --scene look-at", "acne:", "defocus-from-centre:", "wrap:", "channel-order:"] {
+    for name in [
+        "--chapter 10 --scene look-at",
+        "acne:",
+        "defocus-from-centre:",
+        "wrap:",
+        "channel-order:",
+    ] {
         assert!(list.contains(name), "{name} missing from --list");
     }
 }
@@ -59,14 +74,34 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         ("not an image", b"hello, world\n".to_vec(), vec![]),
         ("truncated", good[..good.len() / 2].to_vec(), vec![]),
         ("maxval 0", b"P3\n1 1\n0\n0 0 0\n".to_vec(), vec![]),
-        ("maxval above 65535", b"P3\n1 1\n70000\n0 0 0\n".to_vec(), vec![]),
+        (
+            "maxval above 65535",
+            b"P3\n1 1\n70000\n0 0 0\n".to_vec(),
+            vec![],
+        ),
         ("0x0", b"P3\n0 0\n255\n".to_vec(), vec![]),
         ("70000 wide", wide, vec![]),
-        ("header says less", b"P3\n1 1\n255\n1 2 3 4 5 6\n".to_vec(), vec![]),
-        ("header says more", b"P6\n4 4\n255\n\x01\x02\x03".to_vec(), vec![]),
+        (
+            "header says less",
+            b"P3\n1 1\n255\n1 2 3 4 5 6\n".to_vec(),
+            vec![],
+        ),
+        (
+            "header says more",
+            b"P6\n4 4\n255\n\x01\x02\x03".to_vec(),
+            vec![],
+        ),
         ("unknown chapter", good.clone(), vec!["--chapter", "13"]),
-        ("unknown scene", good.clone(), vec!["--chapter", "10", "--scene", "wide"]),
-        ("scene of a chapter with one", good.clone(), vec!["--chapter", "7", "--scene", "x"]),
+        (
+            "unknown scene",
+            good.clone(),
+            vec!["--chapter", "10", "--scene", "wide"],
+        ),
+        (
+            "scene of a chapter with one",
+            good.clone(),
+            vec!["--chapter", "7", "--scene", "x"],
+        ),
         ("samples 0", good.clone(), vec!["--samples", "0"]),
         ("diff not png", good.clone(), vec!["--diff", "d.jpg"]),
     ];

@@ -8,7 +8,10 @@ struct Lcg(u64);
 
 impl Lcg {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
         self.0 >> 33
     }
     fn below(&mut self, n: usize) -> usize {
@@ -53,7 +56,17 @@ fn mutate(seed: &[u8], rng: &mut Lcg) -> Vec<u8> {
             // A header number changed: the first run of digits replaced.
             let start = f.iter().position(u8::is_ascii_digit).unwrap_or(0);
             let end = start + f[start..].iter().take_while(|b| b.is_ascii_digit()).count();
-            let n = ["0", "1", "3", "9", "65535", "65536", "70000", "4294967296", "99999999999"];
+            let n = [
+                "0",
+                "1",
+                "3",
+                "9",
+                "65535",
+                "65536",
+                "70000",
+                "4294967296",
+                "99999999999",
+            ];
             f.splice(start..end, n[rng.below(n.len())].bytes());
         }
         _ => {
@@ -93,8 +106,14 @@ fn mutated_files_give_a_verdict_or_one_line() {
             }
         }
     }
-    eprintln!("{refused} refused, {judged} judged, in {:.1?}", start.elapsed());
-    assert!(refused > 500 && judged > 20, "{refused} refused, {judged} judged");
+    eprintln!(
+        "{refused} refused, {judged} judged, in {:.1?}",
+        start.elapsed()
+    );
+    assert!(
+        refused > 500 && judged > 20,
+        "{refused} refused, {judged} judged"
+    );
     // A hang would never get here; this is not a timing test, only a bound far off.
     assert!(start.elapsed().as_secs() < 600);
 }

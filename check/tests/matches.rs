@@ -40,7 +40,11 @@ fn chapters_1_to_5_match_at_the_books_size_and_another() {
 fn chapters_6_to_12_match_at_the_books_settings() {
     for (n, scene) in Scene::ALL[6..].iter().enumerate() {
         // The cover at the book's 1200x800 takes the C++ program minutes: a quarter of it.
-        let (w, h) = if *scene == Scene::Ch12 { (300, 200) } else { scene.book_size() };
+        let (w, h) = if *scene == Scene::Ch12 {
+            (300, 200)
+        } else {
+            scene.book_size()
+        };
         let samples = scene.book_samples().unwrap();
         let file = book_image(program_scene(*scene), w, h, samples, 11 + n as u64, &[]);
         let o = check(&file, None, None);

@@ -5,8 +5,8 @@
 mod support;
 
 use check::Scene;
-use common::museum::bug::{Bug, Exhibit};
 use common::book::image::{Gamma, Image};
+use common::museum::bug::{Bug, Exhibit};
 use common::plumbing::render::RenderSettings;
 use support::{account, book_image, check, early_image, first_mistake, program_scene};
 
@@ -16,19 +16,58 @@ fn named_first(file: &[u8], scene: Option<Scene>, samples: Option<u32>, name: &s
     assert_eq!(first_mistake(&o), Some(name), "{}", account(&o));
 }
 
+/// A compile-time switch, its scene and size, whether `--chapter` is given, the name expected.
+type Case = (&'static str, Scene, (u32, u32), bool, &'static str);
+
 #[test]
 fn the_c_plus_plus_programs_mistakes_are_named() {
     // (switch, scene, size, whether --chapter is given, the name the check must give first)
-    let cases: [(&str, Scene, (u32, u32), bool, &str); 10] = [
+    let cases: [Case; 10] = [
         ("LEARNER_ACNE", Scene::Ch07, (100, 50), true, "acne"),
         ("LEARNER_NO_GAMMA", Scene::Ch07, (100, 50), true, "no-gamma"),
-        ("LEARNER_LAMBERT", Scene::Ch07, (200, 100), true, "cos3-diffuse"),
-        ("LEARNER_HEMISPHERE", Scene::Ch07, (100, 50), true, "hemisphere-diffuse"),
-        ("LEARNER_RAW_SKY", Scene::Ch08, (100, 50), true, "sky-without-unit-vector"),
-        ("LEARNER_DOUBLE_GAMMA", Scene::Ch09, (100, 50), true, "double-gamma"),
-        ("LEARNER_UPSIDE_DOWN", Scene::Ch09, (100, 50), false, "upside-down"),
+        (
+            "LEARNER_LAMBERT",
+            Scene::Ch07,
+            (200, 100),
+            true,
+            "cos3-diffuse",
+        ),
+        (
+            "LEARNER_HEMISPHERE",
+            Scene::Ch07,
+            (100, 50),
+            true,
+            "hemisphere-diffuse",
+        ),
+        (
+            "LEARNER_RAW_SKY",
+            Scene::Ch08,
+            (100, 50),
+            true,
+            "sky-without-unit-vector",
+        ),
+        (
+            "LEARNER_DOUBLE_GAMMA",
+            Scene::Ch09,
+            (100, 50),
+            true,
+            "double-gamma",
+        ),
+        (
+            "LEARNER_UPSIDE_DOWN",
+            Scene::Ch09,
+            (100, 50),
+            false,
+            "upside-down",
+        ),
         ("LEARNER_MIRRORED", Scene::Ch09, (100, 50), true, "mirrored"),
-        ("LEARNER_BGR", Scene::Ch08, (100, 50), false, "channel-order"),
+        (
+            "LEARNER_BGR",
+            Scene::Ch08,
+            (100, 50),
+            false,
+            "channel-order",
+        ),
         ("LEARNER_WRAP", Scene::Ch07, (100, 50), true, "wrap"),
     ];
     for (n, (define, scene, (w, h), given, name)) in cases.into_iter().enumerate() {
@@ -77,7 +116,11 @@ fn exhibit_file(scene: Scene, exhibit: Exhibit, (w, h): (u32, u32), seed: u64) -
         _ => unreachable!(),
     };
     let mut out = Vec::new();
-    let gamma = if exhibit == Bug::NoGamma.shown() { Gamma::Linear } else { Gamma::Two };
+    let gamma = if exhibit == Bug::NoGamma.shown() {
+        Gamma::Linear
+    } else {
+        Gamma::Two
+    };
     image.write_ppm(&mut out, gamma).unwrap();
     out
 }

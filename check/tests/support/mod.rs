@@ -36,7 +36,14 @@ pub fn program(stem: &str, defines: &[&str]) -> PathBuf {
 }
 
 /// The file the book's program for chapters 7 to 12 (and 6) writes, with `defines` switched on.
-pub fn book_image(scene: &str, nx: u32, ny: u32, samples: u32, seed: u64, defines: &[&str]) -> Vec<u8> {
+pub fn book_image(
+    scene: &str,
+    nx: u32,
+    ny: u32,
+    samples: u32,
+    seed: u64,
+    defines: &[&str],
+) -> Vec<u8> {
     let mut all = vec!["IMAGE"];
     all.extend_from_slice(defines);
     let out = Command::new(program("book_ch07_11", &all))
