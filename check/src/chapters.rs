@@ -3,7 +3,7 @@
 //! and returns each pixel's mean and the variance of its samples.
 //!
 //! The book's own rendering here is tested to equal the chapter's render function bit for bit
-//! (`check/tests/adapter.rs`), so what the check expects is what the chapters draw.
+//! (`check/tests/all/adapter.rs`), so what the check expects is what the chapters draw.
 
 use crate::scene::Scene;
 use ch12_cover::scene::Layout;

@@ -2,7 +2,7 @@
 //! C++ reference program, or the chapter's own `--bug`/`--fix` exhibit rendered by the chapter
 //! — is named first in the ranking.
 
-mod support;
+use crate::support;
 
 use check::Scene;
 use common::book::image::{Gamma, Image};

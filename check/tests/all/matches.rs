@@ -2,7 +2,7 @@
 //! generator, their own seeds, 32-bit floats) are judged to match, for every chapter's scene,
 //! at the book's settings and at another size and sample count, with and without `--chapter`.
 
-mod support;
+use crate::support;
 
 use check::Scene;
 use support::{account, book_image, check, early_image, program_scene};

@@ -1,7 +1,7 @@
 //! The `check` command end to end: the verdict line and exit status, `--list`, `--diff`, and
 //! bad input refused in one line with exit status 2 and nothing written.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 use std::process::{Command, Output};
