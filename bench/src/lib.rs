@@ -1,6 +1,7 @@
 //! Chapter 12 (beyond the book): what the benchmarks and the speed-against-accuracy charts
 //! render and measure. Heavy tools (divan, plotters) stay in this crate, out of the chapters.
 
+pub mod cache;
 pub mod dispatch;
 pub mod measure;
 pub mod oracle;

@@ -10,16 +10,16 @@ use ch12_cover::scene::Layout;
 use common::Bvh;
 use common::book::acne::T_MIN;
 use common::book::background::background;
-use common::book::camera::Camera;
+use common::book::camera::{Camera, Lens};
 use common::book::hittable::{HitRecord, Hittable, HittableList};
 use common::book::material::{Material, Scatter};
 use common::book::random::{PixelRng, random_unit_vector};
 use common::book::ray::Ray;
 use common::book::sampling::Sampler;
 use common::book::sphere::Sphere;
-use common::book::trace::MAX_DEPTH;
+use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
-use common::museum::bug::{Bug, Exhibit};
+use common::museum::bug::Exhibit;
 use common::plumbing::render::{RenderSettings, render};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -292,10 +292,7 @@ impl SceneSampler {
             }
             _ => {
                 let ray = if self.scene.has_lens() {
-                    match self.variant.exhibit {
-                        Some(e) => e.camera_ray(&self.camera, u, v, rng),
-                        None => self.camera.get_ray_through_lens(u, v, rng),
-                    }
+                    self.variant.exhibit.ray(&self.camera, u, v, rng)
                 } else {
                     ray()
                 };
@@ -318,10 +315,7 @@ impl SceneSampler {
     where
         H: Hittable<Material = Material> + ?Sized,
     {
-        let t_min = match self.variant.exhibit {
-            Some(e) if e == Bug::Acne.shown() => 0.0,
-            _ => T_MIN,
-        };
+        let t_min = self.variant.exhibit.map_or(T_MIN, Exhibit::t_min);
         let mut ray = *ray;
         let mut throughput = Color::ONE;
         for depth in 0..=max_depth {
@@ -356,9 +350,6 @@ impl SceneSampler {
                 ray: Ray::new(rec.p, d),
             });
         }
-        match self.variant.exhibit {
-            Some(e) => e.scatter(rec.material, ray, rec, rng),
-            None => rec.material.scatter(ray, rec, rng),
-        }
+        self.variant.exhibit.scatter(ray, rec, rng)
     }
 }

@@ -8,14 +8,13 @@
 use ch12_cover::Accel;
 use common::book::image::Image;
 use common::book::sampling::Sampling;
-use common::book::vec3::Color;
 use common::plumbing::render::RenderSettings;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::Color as _;
 use std::error::Error;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use weekend_bench::cache;
 use weekend_bench::measure::{log_log_slope, machine, rmse};
 use weekend_bench::scenes::{Methods, Scene};
 
@@ -192,51 +191,20 @@ fn series() -> Vec<Series> {
     ]
 }
 
-fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"),
-        PathBuf::from,
-    )
-}
-
 /// The converged image of `scene` with the exact methods, from the cache or rendered now.
 fn reference(scene: Scene, quick: bool) -> Result<Image, Box<dyn Error>> {
     let (w, h, spp) = setup(scene, quick);
-    let dir = target_dir().join("weekend-bench");
-    std::fs::create_dir_all(&dir)?;
-    let path = dir.join(format!(
-        "ref-{}-{w}x{h}-{spp}spp-seed{REF_SEED}.f64",
-        scene.name()
-    ));
-    if let Ok(bytes) = std::fs::read(&path)
-        && bytes.len() == 24 * (w * h) as usize
-    {
-        let v: Vec<f64> = bytes
-            .chunks_exact(8)
-            .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
-            .collect();
-        let pixels = v
-            .chunks_exact(3)
-            .map(|c| Color::new(c[0], c[1], c[2]))
-            .collect();
-        return Ok(Image::from_pixels(w, h, pixels));
-    }
-    eprintln!(
-        "rendering the {} reference: {w}x{h}, {spp} spp ...",
-        scene.name()
-    );
-    let settings = RenderSettings::new(w, h).jittered(spp).seed(REF_SEED);
-    let r = scene.render(Methods::EXACT, Accel::Bvh, &settings);
-    eprintln!("  {:.1} s", r.stats.elapsed.as_secs_f64());
-    let bytes: Vec<u8> = r
-        .image
-        .pixels()
-        .iter()
-        .flat_map(|c| [c.x, c.y, c.z])
-        .flat_map(f64::to_le_bytes)
-        .collect();
-    std::fs::write(&path, bytes)?;
-    Ok(r.image)
+    let name = format!("ref-{}-{w}x{h}-{spp}spp-seed{REF_SEED}.f64", scene.name());
+    Ok(cache::cached(&name, w, h, || {
+        eprintln!(
+            "rendering the {} reference: {w}x{h}, {spp} spp ...",
+            scene.name()
+        );
+        let settings = RenderSettings::new(w, h).jittered(spp).seed(REF_SEED);
+        let r = scene.render(Methods::EXACT, Accel::Bvh, &settings);
+        eprintln!("  {:.1} s", r.stats.elapsed.as_secs_f64());
+        r.image
+    }))
 }
 
 /// The sweep of one series: the fastest of a few repeats at small counts, where noise is large.

@@ -20,6 +20,7 @@ use common::{Color, Image};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
+use weekend_bench::cache;
 use weekend_bench::measure::{cpu_seconds, machine, rmse};
 use weekend_bench::oracle::Recorder;
 
@@ -286,52 +287,15 @@ const REFERENCE_SAMPLES: u32 = 2048;
 /// cache in target/weekend-bench/ or rendered now (about a minute on 2 cores).
 fn converged() -> Image {
     let (w, h) = (300, 200);
-    let dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(
-            || Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"),
-            PathBuf::from,
-        )
-        .join("weekend-bench");
-    let path = dir.join(format!(
-        "ref-cover-book-{w}x{h}-{REFERENCE_SAMPLES}spp-seed1000003.f64"
-    ));
-    if let Ok(bytes) = std::fs::read(&path)
-        && bytes.len() == 24 * (w * h) as usize
-    {
-        let v: Vec<f64> = bytes
-            .chunks_exact(8)
-            .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
-            .collect();
-        let pixels = v
-            .chunks_exact(3)
-            .map(|c| Color::new(c[0], c[1], c[2]))
-            .collect();
-        return Image::from_pixels(w, h, pixels);
-    }
-    eprintln!("rendering the converged cover: {w}x{h}, {REFERENCE_SAMPLES} spp ...");
-    let settings = RenderSettings::new(w, h)
-        .jittered(REFERENCE_SAMPLES)
-        .seed(1_000_003);
-    let r = render_with(
-        world_on_grid(Layout::Book, BOOK_GRID),
-        Accel::Bvh,
-        &settings,
-    );
-    let bytes: Vec<u8> = r
-        .image
-        .pixels()
-        .iter()
-        .flat_map(|c| [c.x, c.y, c.z])
-        .flat_map(f64::to_le_bytes)
-        .collect();
-    // Temp file and rename: never a half-written cache.
-    let written = std::fs::create_dir_all(&dir)
-        .and_then(|()| std::fs::write(path.with_extension("tmp"), bytes))
-        .and_then(|()| std::fs::rename(path.with_extension("tmp"), &path));
-    if let Err(e) = written {
-        eprintln!("  not cached: {e}");
-    }
-    r.image
+    let name = format!("ref-cover-book-{w}x{h}-{REFERENCE_SAMPLES}spp-seed1000003.f64");
+    cache::cached(&name, w, h, || {
+        eprintln!("rendering the converged cover: {w}x{h}, {REFERENCE_SAMPLES} spp ...");
+        let settings = RenderSettings::new(w, h)
+            .jittered(REFERENCE_SAMPLES)
+            .seed(1_000_003);
+        let world = world_on_grid(Layout::Book, BOOK_GRID);
+        render_with(world, Accel::Bvh, &settings).image
+    })
 }
 
 /// RMSE·√time of the cover at 300x200, 64 spp (seed 1), ours on 2 threads and 1 and the C++
