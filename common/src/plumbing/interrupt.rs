@@ -4,13 +4,15 @@
 //! an image checks it before the rename, so the temporary file is dropped (deleted) and a file
 //! already at the output path is left as it was. A second signal ends the process at once.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+#[cfg(not(target_family = "wasm"))]
+use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
-/// SIGINT, the signal Ctrl-C sends.
-pub const SIGINT: i32 = signal_hook::consts::SIGINT;
+/// SIGINT, the signal Ctrl-C sends (POSIX's number, so the browser build has it too).
+pub const SIGINT: i32 = 2;
 /// SIGTERM, the signal `kill` and batch schedulers send.
-pub const SIGTERM: i32 = signal_hook::consts::SIGTERM;
+pub const SIGTERM: i32 = 15;
 
 /// A flag that a signal (or a caller) raises to ask a render to stop; clones share the flag.
 #[derive(Clone, Debug, Default)]
@@ -74,6 +76,7 @@ static PROCESS: OnceLock<Option<Interrupt>> = OnceLock::new();
 /// Chapter binaries call this through `cli::parse`; tests that never call it keep the default
 /// behaviour, so Ctrl-C still ends `cargo test`.
 pub fn install() {
+    #[cfg(not(target_family = "wasm"))]
     PROCESS.get_or_init(|| {
         let flag = Interrupt::new();
         let again = Arc::new(AtomicBool::new(false));

@@ -1,0 +1,1 @@
+//! The live book (beyond the book).
