@@ -1,0 +1,284 @@
+//! The live book in a real browser: each chapter page, rendered in headless Chromium, gives the
+//! picture its chapter's binary gives for the command the page shows; the check page gives the
+//! verdict the check command gives. Run after `book/build.sh`:
+//! `cargo test -p web --release --test browser -- --ignored --nocapture` (the timings print).
+
+mod chromium;
+mod fixtures;
+mod json;
+mod native;
+mod pages;
+mod ppm;
+mod scratch;
+mod server;
+
+use chromium::Browser;
+use json::Json;
+use pages::Case;
+use server::Server;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// How long a page may take to report: a small render takes a second or two.
+const PATIENCE: Duration = Duration::from_secs(60);
+
+/// The pages' tests take turns, so neither's timings include the other's work.
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+/// What one test's pages need: the built book served, the browser, and a folder of its own.
+struct Site {
+    server: Server,
+    browser: PathBuf,
+    dir: PathBuf,
+}
+
+impl Site {
+    /// Serves the built book (and the fixtures folder `dir/fixtures`) for the test `name`.
+    fn start(name: &str) -> Site {
+        let book = native::root().join("book/book");
+        let wasm = book.join("live/weekend.wasm");
+        assert!(
+            wasm.is_file(),
+            "{} is missing: build the book first (bash book/build.sh)",
+            wasm.display()
+        );
+        let browser = chromium::binary().unwrap_or_else(|e| panic!("{e}"));
+        let dir = scratch::dir(name);
+        std::fs::create_dir_all(dir.join("fixtures")).unwrap();
+        Site {
+            server: Server::start(&book, &dir.join("fixtures")),
+            browser,
+            dir,
+        }
+    }
+
+    /// Opens `path` in a fresh browser and returns the report of `page`, the `n`th opened.
+    fn report(&self, path: &str, page: &str, n: usize) -> Result<Json, String> {
+        let url = self.server.url(path);
+        let profile = self.dir.join(format!("profile-{n}"));
+        let log = self.dir.join(format!("browser-{n}.log"));
+        let mut browser = Browser::open(&self.browser, &url, &profile, &log);
+        let report = browser.report(&self.server.reports, page, PATIENCE);
+        let missing = std::mem::take(&mut *self.server.missing.lock().unwrap());
+        let report = report.map_err(|e| match missing.is_empty() {
+            true => e,
+            false => format!("{e}\n(the server had no {missing:?})"),
+        })?;
+        match report.str("error") {
+            Some(error) => Err(format!("{url}: the page reported an error: {error}")),
+            None => Ok(report),
+        }
+    }
+}
+
+/// A report's field, or an error naming what is missing.
+fn field<'a>(report: &'a Json, key: &str) -> Result<&'a Json, String> {
+    report
+        .get(key)
+        .ok_or_else(|| format!("the report has no {key:?}: {report:?}"))
+}
+
+fn string<'a>(report: &'a Json, key: &str) -> Result<&'a str, String> {
+    report
+        .str(key)
+        .ok_or_else(|| format!("the report's {key:?} is not a string: {report:?}"))
+}
+
+fn number(report: &Json, key: &str) -> Result<f64, String> {
+    report
+        .number(key)
+        .ok_or_else(|| format!("the report's {key:?} is not a number: {report:?}"))
+}
+
+/// One chapter page against its binary: the same pixels, the command the URL asked for.
+fn chapter_page(site: &Site, case: &Case, n: usize) -> Result<(), String> {
+    let report = site.report(&case.path(), case.page, n)?;
+    if field(&report, "done")? != &Json::Bool(true) {
+        return Err(format!("the report is not done: {report:?}"));
+    }
+    let hash = string(&report, "fnv1a64")?;
+    let page_ms = number(&report, "ms")?;
+    let flags = case.flags_of(string(&report, "command")?)?;
+
+    let file = site.dir.join(format!("native-{n}.ppm"));
+    let rgb = native::render(case.page, &flags, &file);
+    let (width, height) = (setting(case, "width"), setting(case, "height"));
+    if (rgb.width, rgb.height) != (width, height) {
+        return Err(format!("the binary wrote {}x{}", rgb.width, rgb.height));
+    }
+    let native_hash = ppm::fnv1a64(&rgb.bytes);
+    if hash != native_hash {
+        return Err(format!(
+            "the page's pixels hash to {hash}, the binary's (`{} {}`) to {native_hash}",
+            case.page,
+            flags.join(" ")
+        ));
+    }
+
+    let one = site.dir.join(format!("native-{n}-one-thread.ppm"));
+    let (one_thread, native_ms) = native::render_one_thread(case.page, &flags, &one);
+    assert_eq!(
+        one_thread,
+        rgb,
+        "{}: one thread changed the picture",
+        case.label()
+    );
+    eprintln!(
+        "{:<60} page {page_ms:>8.1} ms  native, 1 thread {native_ms:>7.1} ms  ({:.1}x)",
+        case.label(),
+        page_ms / native_ms.max(0.001)
+    );
+    Ok(())
+}
+
+/// A case's numeric setting (its width or height).
+fn setting(case: &Case, key: &str) -> usize {
+    let (_, value) = case.settings.iter().find(|(k, _)| *k == key).unwrap();
+    value.parse().unwrap()
+}
+
+/// Runs `one` on each of `items`, then fails naming every item that failed, not just the first.
+fn each<T>(
+    items: &[T],
+    label: impl Fn(&T) -> String,
+    one: impl Fn(&T, usize) -> Result<(), String>,
+) {
+    let failures: Vec<String> = items
+        .iter()
+        .enumerate()
+        .filter_map(|(n, item)| one(item, n).err().map(|e| format!("{}: {e}", label(item))))
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} failed:\n\n{}",
+        failures.len(),
+        items.len(),
+        failures.join("\n\n")
+    );
+}
+
+#[test]
+#[ignore = "needs the built book (book/build.sh) and chromium"]
+fn every_chapter_page_renders_its_binarys_picture() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let site = Site::start("pages");
+    // Built before the first page, so the build is not inside any page's wait.
+    native::exe("check");
+    each(&pages::cases(), Case::label, |case, n| {
+        chapter_page(&site, case, n)
+    });
+}
+
+/// One picture for the check page: its file name, how the C++ program makes it, and the
+/// chapter the page is told (if any).
+struct Fixture {
+    name: &'static str,
+    scene: &'static str,
+    size: (u32, u32, u32, u64),
+    defines: &'static [&'static str],
+    chapter: Option<u32>,
+    /// The mistake the check must name first, or None for a picture that matches.
+    mistake: Option<&'static str>,
+}
+
+/// The check page against the check command on the same file.
+fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
+    let dirs = (site.dir.as_path(), &*site.dir.join("fixtures"));
+    fixtures::book_image(
+        dirs,
+        fixture.name,
+        fixture.scene,
+        fixture.size,
+        fixture.defines,
+    );
+    let mut path = format!("/check.html?file=/fixtures/{}&report=1", fixture.name);
+    let mut args = Vec::new();
+    if let Some(chapter) = fixture.chapter {
+        path.push_str(&format!("&chapter={chapter}"));
+        args = vec!["--chapter".to_owned(), chapter.to_string()];
+    }
+    let report = site.report(&path, "check", n)?;
+    let verdict = string(&report, "verdict")?;
+    let status = number(&report, "status")?;
+    let mistakes: Vec<&str> = match field(&report, "mistakes")? {
+        Json::Array(items) => items
+            .iter()
+            .map(|m| match m {
+                Json::String(s) => Ok(s.as_str()),
+                _ => Err(format!("a mistake that is not a name: {m:?}")),
+            })
+            .collect::<Result<_, _>>()?,
+        other => return Err(format!("mistakes is not an array: {other:?}")),
+    };
+
+    let (native_verdict, native_status, native_mistakes) =
+        native::check(&site.dir.join("fixtures"), fixture.name, &args);
+    if verdict != native_verdict || status != f64::from(native_status) {
+        return Err(format!(
+            "the page says {verdict:?} (status {status}); the command {native_verdict:?} \
+             (status {native_status})"
+        ));
+    }
+    if mistakes != native_mistakes {
+        return Err(format!(
+            "the page names {mistakes:?}; the command {native_mistakes:?}"
+        ));
+    }
+    let expected_status = if fixture.mistake.is_some() { 1.0 } else { 0.0 };
+    if status != expected_status || mistakes.first().copied() != fixture.mistake {
+        return Err(format!(
+            "{verdict:?} (status {status}) names {mistakes:?} first; {:?} was made",
+            fixture.mistake
+        ));
+    }
+    eprintln!("{:<60} {verdict}", fixture.name);
+    Ok(())
+}
+
+#[test]
+#[ignore = "needs the built book (book/build.sh) and chromium"]
+fn the_check_page_says_what_the_check_command_says() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let site = Site::start("check");
+    native::exe("check");
+    // The book's own picture and three mistakes; two of them with the chapter left for the
+    // check to find, as a reader who does not say which chapter they rendered.
+    let fixture = |name, scene, defines, chapter, mistake| Fixture {
+        name,
+        scene,
+        size: (100, 50, 100, 11),
+        defines,
+        chapter,
+        mistake,
+    };
+    let fixtures = [
+        fixture("book-ch07.ppm", "7", &[], Some(7), None),
+        fixture(
+            "acne-ch07.ppm",
+            "7",
+            &["LEARNER_ACNE"],
+            Some(7),
+            Some("acne"),
+        ),
+        fixture(
+            "no-gamma-ch07.ppm",
+            "7",
+            &["LEARNER_NO_GAMMA"],
+            None,
+            Some("no-gamma"),
+        ),
+        fixture(
+            "upside-down-ch09.ppm",
+            "9",
+            &["LEARNER_UPSIDE_DOWN"],
+            None,
+            Some("upside-down"),
+        ),
+    ];
+    each(
+        &fixtures,
+        |f| f.name.to_owned(),
+        |f, n| check_page(&site, f, n),
+    );
+}

@@ -1,0 +1,150 @@
+//! The chapters' own binaries and the check command, built once and run as a reader runs them.
+
+use crate::ppm::{self, Rgb};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+use std::time::Instant;
+
+/// The twelve chapter packages, whose binaries share their names.
+pub const CHAPTERS: [&str; 12] = [
+    "ch01-output-image",
+    "ch02-vec3",
+    "ch03-rays-background",
+    "ch04-sphere",
+    "ch05-normals",
+    "ch06-antialiasing",
+    "ch07-diffuse",
+    "ch08-metal",
+    "ch09-dielectric",
+    "ch10-camera",
+    "ch11-defocus",
+    "ch12-cover",
+];
+
+/// The workspace's root folder.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// The target folder this test binary was built in (it lives in `TARGET/release/deps`).
+fn target() -> PathBuf {
+    let exe = std::env::current_exe().expect("the test's own path");
+    exe.ancestors()
+        .nth(3)
+        .expect("the test binary sits in TARGET/release/deps")
+        .to_owned()
+}
+
+/// The release binary `name`, built (with all the others) on first use.
+///
+/// `env!("CARGO_BIN_EXE_…")` names only the binaries of the test's own package, so the
+/// chapters' and the check's are built here, once, into the same target folder.
+pub fn exe(name: &str) -> PathBuf {
+    static BUILT: OnceLock<PathBuf> = OnceLock::new();
+    let release = BUILT.get_or_init(|| {
+        let target = target();
+        let mut cargo = Command::new(env!("CARGO"));
+        cargo
+            .args(["build", "--release", "--bins", "--manifest-path"])
+            .arg(root().join("Cargo.toml"))
+            .arg("--target-dir")
+            .arg(&target);
+        for package in CHAPTERS.iter().chain(&["check"]) {
+            cargo.args(["-p", package]);
+        }
+        let started = Instant::now();
+        let status = cargo.status().expect("running cargo");
+        assert!(
+            status.success(),
+            "building the chapters and the check: {status}"
+        );
+        eprintln!(
+            "built the chapters and the check in {:.1} s",
+            started.elapsed().as_secs_f64()
+        );
+        target.join("release")
+    });
+    release.join(name)
+}
+
+/// Runs `command`, failing with its stderr unless it exits with a status in `allowed`.
+fn run(mut command: Command, allowed: &[i32]) -> Output {
+    let out = command.output().expect("running a native binary");
+    let code = out.status.code().unwrap_or(-1);
+    assert!(
+        allowed.contains(&code),
+        "{command:?} exited {code}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Chapter `package`'s picture with `args`, written to `file` and read back.
+pub fn render(package: &str, args: &[String], file: &Path) -> Rgb {
+    let mut command = Command::new(exe(package));
+    command.args(args).arg("-o").arg(file).arg("-q");
+    run(command, &[0]);
+    read(file)
+}
+
+/// The same render on one thread, and its time in milliseconds as the binary measured it (the
+/// render alone, as the page's `data-ms` is), else as the wall clock saw the process.
+pub fn render_one_thread(package: &str, args: &[String], file: &Path) -> (Rgb, f64) {
+    let mut command = Command::new(exe(package));
+    command.args(args).args(["--threads", "1", "-o"]).arg(file);
+    let started = Instant::now();
+    let out = run(command, &[0]);
+    let wall = started.elapsed().as_secs_f64() * 1e3;
+    let stats = String::from_utf8_lossy(&out.stderr);
+    (read(file), measured_ms(&stats).unwrap_or(wall))
+}
+
+/// The render time of a chapter's statistics line (`wrote x.ppm: 48x24, 4 spp, seed 3: 0.012
+/// s, …`), in milliseconds.
+pub fn measured_ms(stats: &str) -> Option<f64> {
+    let line = stats.lines().find(|l| l.starts_with("wrote "))?;
+    let seconds = line.split(": ").find_map(|part| {
+        let number = part.split(',').next()?.strip_suffix(" s")?;
+        number.parse::<f64>().ok()
+    })?;
+    Some(seconds * 1e3)
+}
+
+fn read(file: &Path) -> Rgb {
+    let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    ppm::read_p3(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
+}
+
+/// What `check FILE [args]` says, run in `dir` so its verdict names the file as `file` is
+/// written: the first stdout line, the exit status, and the mistakes it names, best first.
+pub fn check(dir: &Path, file: &str, args: &[String]) -> (String, i32, Vec<String>) {
+    let mut command = Command::new(exe("check"));
+    command.current_dir(dir).arg(file).args(args);
+    let out = run(command, &[0, 1]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let verdict = stdout.lines().next().unwrap_or("").to_owned();
+    let mistakes = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("mistake: "))
+        .map(|l| l.split(':').next().unwrap_or("").to_owned())
+        .collect();
+    (verdict, out.status.code().unwrap_or(-1), mistakes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_render_time_is_read_from_the_statistics_line() {
+        let stats = "wrote a.ppm: 48x24, 4 spp, seed 3: 0.012 s, 4 608 rays, 1.20 Mrays/s\n";
+        assert_eq!(measured_ms(stats), Some(12.0));
+        let corners = "wrote b.ppm: 48x24, one sample at each pixel's corner: 1.500 s\n";
+        assert_eq!(measured_ms(corners), Some(1500.0));
+        assert_eq!(
+            measured_ms("error: --width 0: expected a whole number\n"),
+            None
+        );
+    }
+}

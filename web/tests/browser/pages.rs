@@ -1,0 +1,154 @@
+//! The chapter pages the test opens: each page with the URL settings it is given, pinned small
+//! so a page renders in a moment, every flag a chapter has (scene, diffuse, bug, fix) exercised.
+
+/// One page at one set of settings.
+pub struct Case {
+    /// The page's name, which is also its chapter's package and binary (`ch07-diffuse`).
+    pub page: &'static str,
+    /// The URL's settings, which the page must turn into the same flags of its command.
+    pub settings: Vec<(&'static str, &'static str)>,
+}
+
+/// Chapters 1 to 5: one ray through each pixel corner, so only the size (and 5's scene).
+const CORNERS: [(&str, &str); 2] = [("width", "48"), ("height", "24")];
+/// Chapters 6 to 12: a few samples, and a seed other than the default 0 so it is seen passed on.
+const SAMPLED: [(&str, &str); 4] = [
+    ("width", "48"),
+    ("height", "24"),
+    ("samples", "4"),
+    ("seed", "3"),
+];
+
+/// Every case: all twelve chapters, every scene of 5 and 10, and the museum's flags.
+pub fn cases() -> Vec<Case> {
+    let case = |page, base: &[(&'static str, &'static str)], extra: &[_]| Case {
+        page,
+        settings: base.iter().chain(extra).copied().collect(),
+    };
+    vec![
+        case("ch01-output-image", &CORNERS, &[]),
+        case("ch02-vec3", &CORNERS, &[]),
+        case("ch03-rays-background", &CORNERS, &[]),
+        case("ch04-sphere", &CORNERS, &[]),
+        case("ch05-normals", &CORNERS, &[("scene", "single")]),
+        case("ch05-normals", &CORNERS, &[("scene", "world")]),
+        case("ch06-antialiasing", &SAMPLED, &[]),
+        case("ch07-diffuse", &SAMPLED, &[]),
+        case("ch07-diffuse", &SAMPLED, &[("diffuse", "lambertian")]),
+        // The one exhibit written without gamma: the page must write what the binary writes.
+        case("ch07-diffuse", &SAMPLED, &[("bug", "no-gamma")]),
+        case("ch08-metal", &SAMPLED, &[("bug", "fuzz-absorbed")]),
+        case("ch08-metal", &SAMPLED, &[("fix", "fuzz-absorbed")]),
+        case("ch09-dielectric", &SAMPLED, &[("bug", "never-reflects")]),
+        case("ch10-camera", &SAMPLED, &[("scene", "fov")]),
+        case("ch10-camera", &SAMPLED, &[("scene", "look-at")]),
+        case("ch10-camera", &SAMPLED, &[("scene", "zoom")]),
+        case("ch11-defocus", &SAMPLED, &[]),
+        case("ch11-defocus", &SAMPLED, &[("bug", "defocus-from-centre")]),
+        case("ch12-cover", &SAMPLED, &[]),
+    ]
+}
+
+impl Case {
+    /// The page's address on the server, asking for a report.
+    pub fn path(&self) -> String {
+        let query: Vec<String> = self
+            .settings
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        format!("/{}.html?{}&report=1", self.page, query.join("&"))
+    }
+
+    /// A short name for messages: the page and its settings.
+    pub fn label(&self) -> String {
+        let settings: Vec<String> = self
+            .settings
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        format!("{} {}", self.page, settings.join(" "))
+    }
+
+    /// The flags of the page's `command` after `--`, checked to be exactly the URL's settings
+    /// (in any order) and to run this chapter.
+    pub fn flags_of(&self, command: &str) -> Result<Vec<String>, String> {
+        let words: Vec<&str> = command.split_whitespace().collect();
+        let prefix = ["cargo", "run", "--release", "-p", self.page, "--"];
+        if words.len() < prefix.len() || words[..prefix.len()] != prefix {
+            return Err(format!("{command:?} does not start {:?}", prefix.join(" ")));
+        }
+        let flags = &words[prefix.len()..];
+        let mut given = Vec::new();
+        for pair in flags.chunks(2) {
+            match pair {
+                [flag, value] if flag.starts_with("--") && !value.starts_with("--") => {
+                    given.push((flag.trim_start_matches("--"), *value));
+                }
+                _ => return Err(format!("{command:?}: {pair:?} is not a flag and its value")),
+            }
+        }
+        let mut asked = self.settings.clone();
+        asked.sort_unstable();
+        given.sort_unstable();
+        if given != asked {
+            return Err(format!(
+                "{command:?} has {given:?}; the URL asked {asked:?}"
+            ));
+        }
+        Ok(flags.iter().map(|f| (*f).to_owned()).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ch07() -> Case {
+        Case {
+            page: "ch07-diffuse",
+            settings: vec![("width", "64"), ("seed", "3"), ("diffuse", "lambertian")],
+        }
+    }
+
+    #[test]
+    fn the_path_carries_every_setting_and_asks_for_a_report() {
+        assert_eq!(
+            ch07().path(),
+            "/ch07-diffuse.html?width=64&seed=3&diffuse=lambertian&report=1"
+        );
+    }
+
+    #[test]
+    fn a_command_with_exactly_the_settings_gives_its_flags() {
+        let command = "cargo run --release -p ch07-diffuse -- --diffuse lambertian --width 64 \
+                       --seed 3";
+        let flags = ch07().flags_of(command).unwrap();
+        assert_eq!(flags.join(" "), "--diffuse lambertian --width 64 --seed 3");
+    }
+
+    #[test]
+    fn a_command_that_differs_from_the_url_is_refused() {
+        for command in [
+            // A setting dropped, one added, one changed.
+            "cargo run --release -p ch07-diffuse -- --width 64 --seed 3",
+            "cargo run --release -p ch07-diffuse -- --width 64 --seed 3 --diffuse lambertian \
+             --samples 8",
+            "cargo run --release -p ch07-diffuse -- --width 64 --seed 4 --diffuse lambertian",
+            // Another chapter, no `--`, a flag without its value.
+            "cargo run --release -p ch08-metal -- --width 64 --seed 3 --diffuse lambertian",
+            "cargo run --release -p ch07-diffuse --width 64 --seed 3 --diffuse lambertian",
+            "cargo run --release -p ch07-diffuse -- --width 64 --seed 3 --diffuse lambertian -q",
+        ] {
+            assert!(ch07().flags_of(command).is_err(), "{command}");
+        }
+    }
+
+    #[test]
+    fn every_chapter_is_opened() {
+        let cases = cases();
+        for chapter in crate::native::CHAPTERS {
+            assert!(cases.iter().any(|c| c.page == chapter), "{chapter}");
+        }
+    }
+}
