@@ -125,7 +125,7 @@ fn chapter_page(site: &Site, case: &Case, n: usize) -> Result<(), String> {
         case.label()
     );
     eprintln!(
-        "{:<60} page {page_ms:>8.1} ms  native, 1 thread {native_ms:>7.1} ms  ({:.1}x)",
+        "{:<60} page {page_ms:>8.1} ms, native on 1 thread {native_ms:>7.1} ms: page/native {:.2}",
         case.label(),
         page_ms / native_ms.max(0.001)
     );
