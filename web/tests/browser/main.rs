@@ -79,12 +79,14 @@ fn field<'a>(report: &'a Json, key: &str) -> Result<&'a Json, String> {
         .ok_or_else(|| format!("the report has no {key:?}: {report:?}"))
 }
 
+/// A report's string field, or an error naming it.
 fn string<'a>(report: &'a Json, key: &str) -> Result<&'a str, String> {
     report
         .str(key)
         .ok_or_else(|| format!("the report's {key:?} is not a string: {report:?}"))
 }
 
+/// A report's number field, or an error naming it.
 fn number(report: &Json, key: &str) -> Result<f64, String> {
     report
         .number(key)
