@@ -7,7 +7,7 @@ use crate::judge::{Judgement, judge_exact, judge_noisy};
 use crate::mistake::{self, Change, Mistake};
 use crate::noise;
 use crate::scene::Scene;
-use indicatif::{ProgressBar, ProgressStyle};
+use common::plumbing::progress::{Bar, counting_bar};
 use std::collections::HashMap;
 use std::io::IsTerminal;
 
@@ -87,7 +87,7 @@ struct Renders<'a> {
     scene: Scene,
     ours: u32,
     cache: HashMap<(Variant, u32), Moments>,
-    bar: ProgressBar,
+    bar: Bar,
 }
 
 impl Renders<'_> {
@@ -108,17 +108,9 @@ impl Renders<'_> {
     }
 }
 
-fn progress(request: &Request, renders: u64) -> ProgressBar {
-    if !request.progress || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(renders);
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} renders {msg}")
-            .expect("a valid progress template")
-            .progress_chars("=> "),
-    );
-    bar
+fn progress(request: &Request, renders: u64) -> Bar {
+    let shown = request.progress && std::io::stderr().is_terminal();
+    counting_bar(renders, "renders", shown)
 }
 
 /// The book's encoding of `scene` for a file of `maxval`.

@@ -32,7 +32,8 @@ pub enum Scene {
 /// y = R/√(1 − R²) = 1) and runs off its side of the view (to x = ±2√2, the edge being at ±2).
 #[must_use]
 pub fn fov_world() -> HittableList<Sphere<Material>> {
-    let r = std::f64::consts::FRAC_PI_4.cos();
+    // libm's cos, as the camera's tan: the same on every target.
+    let r = libm::cos(std::f64::consts::FRAC_PI_4);
     let mut world = HittableList::new();
     world.add(Sphere::with_material(
         Point3::new(-r, 0.0, -1.0),

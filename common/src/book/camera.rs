@@ -48,7 +48,8 @@ impl Camera {
     #[must_use]
     pub fn with_fov(vfov: f64, aspect: f64) -> Camera {
         let theta = vfov.to_radians();
-        let half_height = (theta / 2.0).tan();
+        // libm's tan, the same to the last bit on every target (the browser's too).
+        let half_height = libm::tan(theta / 2.0);
         let half_width = aspect * half_height;
         Camera {
             lower_left_corner: Vec3::new(-half_width, -half_height, -1.0),
@@ -85,7 +86,7 @@ impl Camera {
         aperture: f64,
         focus_dist: f64,
     ) -> Camera {
-        let half_height = (vfov.to_radians() / 2.0).tan();
+        let half_height = libm::tan(vfov.to_radians() / 2.0);
         let half_width = aspect * half_height;
         // An orthonormal basis: w points backwards (away from lookat), u right, v up.
         let w = (lookfrom - lookat).normalize();

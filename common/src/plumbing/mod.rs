@@ -6,5 +6,6 @@ pub mod error;
 pub mod format;
 pub mod interrupt;
 pub mod output;
+pub mod passes;
 pub mod progress;
 pub mod render;

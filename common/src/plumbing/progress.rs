@@ -6,9 +6,62 @@
 //! spreads over the whole image: the rows done by any moment are a fair sample of all of them,
 //! and the time so far scales to the time left.
 
+#[cfg(not(target_family = "wasm"))]
 use indicatif::{HumanDuration, ProgressBar, ProgressState, ProgressStyle};
+#[cfg(not(target_family = "wasm"))]
 use std::fmt::Write;
 use std::time::Duration;
+
+/// A progress bar on the terminal; hidden elsewhere, and nothing at all in the browser (which
+/// has no terminal, and whose build leaves the terminal code out).
+pub struct Bar {
+    #[cfg(not(target_family = "wasm"))]
+    bar: ProgressBar,
+}
+
+impl Bar {
+    /// A bar that draws nothing.
+    #[must_use]
+    pub fn hidden() -> Bar {
+        Bar {
+            #[cfg(not(target_family = "wasm"))]
+            bar: ProgressBar::hidden(),
+        }
+    }
+
+    /// Counts `n` more steps done.
+    pub fn inc(&self, n: u64) {
+        #[cfg(not(target_family = "wasm"))]
+        self.bar.inc(n);
+        #[cfg(target_family = "wasm")]
+        let _ = n;
+    }
+
+    /// Removes the bar from the terminal.
+    pub fn finish_and_clear(&self) {
+        #[cfg(not(target_family = "wasm"))]
+        self.bar.finish_and_clear();
+    }
+}
+
+/// A bar counting `len` steps, each a `unit` (`renders`), drawn only if `shown` (and only on a
+/// terminal, which the caller checks).
+#[must_use]
+pub fn counting_bar(len: u64, unit: &str, shown: bool) -> Bar {
+    #[cfg(not(target_family = "wasm"))]
+    if shown {
+        let bar = ProgressBar::new(len);
+        let template = format!("{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {unit}");
+        bar.set_style(
+            ProgressStyle::with_template(&template)
+                .expect("a valid progress template")
+                .progress_chars("=> "),
+        );
+        return Bar { bar };
+    }
+    let _ = (len, unit, shown);
+    Bar::hidden()
+}
 
 /// The order rows `0..rows` are rendered in: bit-reversed (0, n/2, n/4, 3n/4, …), so that the
 /// first k rows of it, and every stretch a thread takes, spread evenly over the image.
@@ -36,10 +89,11 @@ pub fn time_left(done: u64, total: u64, elapsed: Duration) -> Option<Duration> {
 }
 
 /// A bar counting `rows` rows, with [`time_left`] as its estimate; hidden unless `shown`.
+#[cfg(not(target_family = "wasm"))]
 #[must_use]
-pub fn progress_bar(rows: u32, shown: bool) -> ProgressBar {
+pub fn progress_bar(rows: u32, shown: bool) -> Bar {
     if !shown {
-        return ProgressBar::hidden();
+        return Bar::hidden();
     }
     let eta = |state: &ProgressState, out: &mut dyn Write| {
         let left = time_left(state.pos(), state.len().unwrap_or(0), state.elapsed());
@@ -55,7 +109,7 @@ pub fn progress_bar(rows: u32, shown: bool) -> ProgressBar {
             .with_key("left", eta)
             .progress_chars("=> "),
     );
-    bar
+    Bar { bar }
 }
 
 #[cfg(test)]

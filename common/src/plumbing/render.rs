@@ -6,16 +6,26 @@
 //! so the image does not depend on how rows are shared between threads.
 
 use crate::book::image::Image;
+#[cfg(not(target_family = "wasm"))]
 use crate::book::random::pixel_rng;
-use crate::book::sampling::{Sampler, Sampling, pixel_color};
+#[cfg(not(target_family = "wasm"))]
+use crate::book::sampling::pixel_color;
+use crate::book::sampling::{Sampler, Sampling};
 use crate::book::vec3::Color;
 use crate::plumbing::interrupt::Interrupt;
+use crate::plumbing::passes::{Watch, render_passes};
+#[cfg(not(target_family = "wasm"))]
 use crate::plumbing::progress::{progress_bar, row_order};
 use crate::shards::shard::{Provenance, Shard, shard_seed};
+#[cfg(not(target_family = "wasm"))]
 use std::io::IsTerminal;
+#[cfg(not(target_family = "wasm"))]
 use std::sync::Mutex;
+#[cfg(not(target_family = "wasm"))]
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+#[cfg(not(target_family = "wasm"))]
+use std::time::Instant;
 
 /// What to render: the size, the sampling, the seed and the threads.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,6 +47,9 @@ pub struct RenderSettings {
     pub shard: Option<Shard>,
     /// A flag that stops the render between samples when raised (by SIGINT, say).
     pub interrupt: Option<Interrupt>,
+    /// Who watches the image converge: if set, the render runs in passes on this thread
+    /// (see `passes`), as it always does in the browser.
+    pub watch: Option<Watch>,
 }
 
 impl RenderSettings {
@@ -53,6 +66,7 @@ impl RenderSettings {
             report: false,
             shard: None,
             interrupt: None,
+            watch: None,
         }
     }
 
@@ -147,8 +161,49 @@ pub struct Rendered {
 
 /// Renders an image: `sample(u, v, sampler)` is the colour seen through image point (u, v).
 ///
-/// Panics if the thread pool cannot be built.
+/// With a watcher, or in the browser (which has neither threads nor a clock), it renders in
+/// passes on this thread instead, the same image bit for bit, not polling the interrupt and
+/// not timing itself. Panics if the thread pool cannot be built.
 pub fn render<F>(settings: &RenderSettings, sample: F) -> Rendered
+where
+    F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
+{
+    #[cfg(target_family = "wasm")]
+    return render_in_passes(settings, sample);
+    #[cfg(not(target_family = "wasm"))]
+    match settings.watch {
+        Some(_) => render_in_passes(settings, sample),
+        None => render_on_threads(settings, sample),
+    }
+}
+
+/// Renders in passes (see `passes`): rays and non-finite samples counted, no time taken.
+fn render_in_passes<F>(settings: &RenderSettings, sample: F) -> Rendered
+where
+    F: Fn(f64, f64, &mut Sampler) -> Color,
+{
+    let size = (settings.width, settings.height);
+    let stream = settings.stream();
+    let passes = render_passes(
+        size,
+        settings.sampling,
+        stream,
+        settings.watch.as_ref(),
+        sample,
+    );
+    Rendered {
+        image: Image::from_pixels(settings.width, settings.height, passes.pixels),
+        stats: RenderStats {
+            rays: passes.rays,
+            non_finite: passes.non_finite,
+            ..RenderStats::default()
+        },
+    }
+}
+
+/// Renders rows in parallel on a thread pool of `settings.threads`.
+#[cfg(not(target_family = "wasm"))]
+fn render_on_threads<F>(settings: &RenderSettings, sample: F) -> Rendered
 where
     F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
 {
@@ -221,6 +276,7 @@ where
 }
 
 /// Renders row `j` (counted from the bottom) into `out`; returns (rays, non-finite samples).
+#[cfg(not(target_family = "wasm"))]
 fn render_row<F>(settings: &RenderSettings, j: u32, out: &mut [Color], sample: &F) -> (u64, u64)
 where
     F: Fn(f64, f64, &mut Sampler) -> Color,
@@ -390,6 +446,55 @@ mod tests {
         assert_eq!(r.stats.rays, 0);
         settings.interrupt = Some(Interrupt::new());
         assert!(!render(&settings, |_, _, _| Color::ONE).stats.interrupted);
+    }
+
+    #[test]
+    fn passes_give_the_image_rendered_at_once_and_show_it_converging() {
+        // A sample whose draws and result depend on the stream, with NaNs to leave out.
+        let noisy = |u: f64, v: f64, s: &mut Sampler| {
+            s.count_ray();
+            let x = uniform(&mut s.rng);
+            if x < 0.1 {
+                Color::splat(f64::NAN)
+            } else {
+                Color::new(u * x, v, x * x)
+            }
+        };
+        for sampling in [
+            Sampling::Jittered { samples: 7 },
+            Sampling::Stratified { samples: 6 },
+        ] {
+            let at_once = RenderSettings {
+                sampling,
+                ..RenderSettings::new(5, 3).seed(9)
+            };
+            let shown = std::sync::Arc::new(Mutex::new(Vec::new()));
+            let log = shown.clone();
+            let watched = RenderSettings {
+                watch: Some(Watch::new(move |p| {
+                    log.lock()
+                        .unwrap()
+                        .push((p.samples, p.rows, p.finished(), p.image()));
+                })),
+                ..at_once.clone()
+            };
+            let a = render(&at_once, noisy);
+            let b = render(&watched, noisy);
+            assert_eq!(a.image, b.image);
+            assert_eq!(
+                (a.stats.rays, a.stats.non_finite),
+                (b.stats.rays, b.stats.non_finite)
+            );
+            let shown = shown.lock().unwrap();
+            // Every row of every pass, then the finished image once more.
+            assert_eq!(shown.len(), sampling.samples() as usize * 3 + 1);
+            assert_eq!(shown[0].0..shown[0].1, 0..1);
+            let last = shown.last().unwrap();
+            assert!(last.2 && last.3 == a.image);
+            // The last pass's last row completes it; every earlier view is still converging.
+            assert_eq!(shown[shown.len() - 2].3, a.image);
+            assert!(shown.iter().rev().skip(2).all(|s| !s.2 && s.3 != a.image));
+        }
     }
 
     #[test]

@@ -1,0 +1,74 @@
+// The live book's worker: runs the chapters' and the check's own code, compiled to WebAssembly
+// (web/src/ffi.rs), off the page's thread so the page stays responsive. One job per worker: the
+// page ends a job by ending the worker.
+"use strict";
+
+let wasm = null;
+
+function memory(ptr, len) {
+  // Read afresh each time: the memory's buffer is replaced whenever it grows.
+  return new Uint8Array(wasm.memory.buffer, ptr, len);
+}
+
+// Called by the render as it converges: the picture so far, copied out and handed to the page.
+function frame(ptr, width, height, samples, rows, total) {
+  const rgba = memory(ptr, width * height * 4).slice();
+  postMessage({ kind: "frame", width, height, samples, rows, total, rgba }, [rgba.buffer]);
+}
+
+async function load() {
+  if (wasm) return;
+  const response = await fetch(new URL("weekend.wasm", self.location));
+  if (!response.ok) throw new Error(`weekend.wasm: ${response.status} ${response.statusText}`);
+  const bytes = await response.arrayBuffer();
+  const imports = { weekend: { now: () => performance.now(), frame } };
+  wasm = (await WebAssembly.instantiate(bytes, imports)).instance.exports;
+}
+
+function put(bytes) {
+  const at = wasm.input(bytes.length);
+  memory(at, bytes.length).set(bytes);
+}
+
+function answer() {
+  const text = new TextDecoder().decode(memory(wasm.text_ptr(), wasm.text_len()));
+  return JSON.parse(text);
+}
+
+function pixels() {
+  return memory(wasm.pixels_ptr(), wasm.pixels_len()).slice();
+}
+
+onmessage = async (event) => {
+  const job = event.data;
+  try {
+    await load();
+    const started = performance.now();
+    let status;
+    if (job.kind === "controls") {
+      put(new TextEncoder().encode(job.page));
+      status = wasm.controls();
+    } else if (job.kind === "render") {
+      put(new TextEncoder().encode(job.page + "?" + job.query));
+      status = wasm.render();
+    } else if (job.kind === "check") {
+      const name = new TextEncoder().encode(job.name);
+      const scene = new TextEncoder().encode(job.scene || "");
+      const file = new Uint8Array(job.bytes);
+      const all = new Uint8Array(name.length + scene.length + file.length);
+      all.set(name, 0);
+      all.set(scene, name.length);
+      all.set(file, name.length + scene.length);
+      put(all);
+      status = wasm.check(name.length, scene.length, job.chapter || 0, job.samples || 0);
+    } else {
+      throw new Error(`no such job: ${job.kind}`);
+    }
+    const ms = performance.now() - started;
+    const rgba = pixels();
+    postMessage({ kind: "done", status, answer: answer(), ms, rgba }, [rgba.buffer]);
+  } catch (error) {
+    // A trap (a panic in the Rust) or a failed load: say so; the worker is not reused.
+    postMessage({ kind: "error", message: String(error && error.message ? error.message : error) });
+  }
+};
