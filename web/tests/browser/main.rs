@@ -101,7 +101,7 @@ fn chapter_page(site: &Site, case: &Case, n: usize) -> Result<(), String> {
     }
     let hash = string(&report, "fnv1a64")?;
     let page_ms = number(&report, "ms")?;
-    let flags = case.flags_of(string(&report, "command")?)?;
+    let flags = case.flags_of(string(&report, "command")?, &native::defaults(case.page))?;
 
     let file = site.dir.join(format!("native-{n}.ppm"));
     let rgb = native::render(case.page, &flags, &file);

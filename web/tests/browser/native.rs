@@ -1,6 +1,7 @@
 //! The chapters' own binaries and the check command, built once and run as a reader runs them.
 
 use crate::ppm::{self, Rgb};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
@@ -111,6 +112,37 @@ pub fn measured_ms(stats: &str) -> Option<f64> {
     Some(seconds * 1e3)
 }
 
+/// The defaults chapter `package` declares for its flags, as its `--help` states them
+/// (`scene` → `world`), so a page may leave a setting at its default out of its command.
+pub fn defaults(package: &str) -> BTreeMap<String, String> {
+    let mut command = Command::new(exe(package));
+    command.arg("--help");
+    help_defaults(&String::from_utf8_lossy(&run(command, &[0]).stdout))
+}
+
+/// The `[default: VALUE]` of each `--flag` in clap's long help.
+pub fn help_defaults(help: &str) -> BTreeMap<String, String> {
+    let mut defaults = BTreeMap::new();
+    let mut flag = None;
+    for line in help.lines() {
+        let words = line.trim_start();
+        // An option's own line is indented less than its description (`  -s, --samples <N>`).
+        if words.starts_with('-') && line.len() - words.len() < 10 {
+            flag = words
+                .split_whitespace()
+                .find_map(|w| w.strip_prefix("--"))
+                .map(|w| w.trim_end_matches(',').to_owned());
+        }
+        if let (Some(flag), Some(at)) = (&flag, line.find("[default: ")) {
+            let value = line[at + "[default: ".len()..].split([']', ';']).next();
+            defaults
+                .entry(flag.clone())
+                .or_insert_with(|| value.unwrap_or("").to_owned());
+        }
+    }
+    defaults
+}
+
 fn read(file: &Path) -> Rgb {
     let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
     ppm::read_p3(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
@@ -145,6 +177,37 @@ mod tests {
         assert_eq!(
             measured_ms("error: --width 0: expected a whole number\n"),
             None
+        );
+    }
+
+    #[test]
+    fn the_defaults_are_read_from_the_help() {
+        let help = "Options:
+  -o, --output <PATH>
+          Write the image here
+      --width <PIXELS>
+          Image width in pixels [default: 200; with --height alone, the width]
+  -s, --samples <SAMPLES>
+          Samples per pixel [default: 100]
+      --scene <SCENE>
+          Which of the chapter's images to draw
+
+          Possible values:
+          - single: One sphere, shaded by its normal
+          - world:  The list of two spheres
+
+          [default: world]
+      --bug <NAME>
+          Show one of the chapter's classic mistakes
+";
+        let defaults = help_defaults(help);
+        let pairs: Vec<(&str, &str)> = defaults
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.as_str()))
+            .collect();
+        assert_eq!(
+            pairs,
+            [("samples", "100"), ("scene", "world"), ("width", "200")]
         );
     }
 }

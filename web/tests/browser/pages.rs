@@ -1,6 +1,8 @@
 //! The chapter pages the test opens: each page with the URL settings it is given, pinned small
 //! so a page renders in a moment, every flag a chapter has (scene, diffuse, bug, fix) exercised.
 
+use std::collections::BTreeMap;
+
 /// One page at one set of settings.
 pub struct Case {
     /// The page's name, which is also its chapter's package and binary (`ch07-diffuse`).
@@ -70,15 +72,29 @@ impl Case {
         format!("{} {}", self.page, settings.join(" "))
     }
 
-    /// The flags of the page's `command` after `--`, checked to be exactly the URL's settings
-    /// (in any order) and to run this chapter.
-    pub fn flags_of(&self, command: &str) -> Result<Vec<String>, String> {
+    /// The flags of the page's `command` (after `--`), checked to run this chapter with exactly
+    /// the URL's settings, in any order; a setting equal to the chapter's `defaults` (flag →
+    /// value, as its `--help` states them) may be left out, as a command a reader copies is
+    /// shortest without it.
+    pub fn flags_of(
+        &self,
+        command: &str,
+        defaults: &BTreeMap<String, String>,
+    ) -> Result<Vec<String>, String> {
         let words: Vec<&str> = command.split_whitespace().collect();
-        let prefix = ["cargo", "run", "--release", "-p", self.page, "--"];
-        if words.len() < prefix.len() || words[..prefix.len()] != prefix {
-            return Err(format!("{command:?} does not start {:?}", prefix.join(" ")));
-        }
-        let flags = &words[prefix.len()..];
+        let prefix = ["cargo", "run", "--release", "-p", self.page];
+        let flags = match (words.get(..prefix.len()), words.get(prefix.len()..)) {
+            (Some(start), Some([])) if start == prefix => &[][..],
+            (Some(start), Some(["--", flags @ ..])) if start == prefix && !flags.is_empty() => {
+                flags
+            }
+            _ => {
+                return Err(format!(
+                    "{command:?} is not `{} [-- FLAGS]`",
+                    prefix.join(" ")
+                ));
+            }
+        };
         let mut given = Vec::new();
         for pair in flags.chunks(2) {
             match pair {
@@ -88,12 +104,20 @@ impl Case {
                 _ => return Err(format!("{command:?}: {pair:?} is not a flag and its value")),
             }
         }
-        let mut asked = self.settings.clone();
+        let is_default =
+            |(key, value): &(&str, &str)| defaults.get(*key).is_some_and(|d| d == value);
+        let mut asked: Vec<(&str, &str)> = self
+            .settings
+            .iter()
+            .copied()
+            .filter(|s| !is_default(s) || given.contains(s))
+            .collect();
         asked.sort_unstable();
         given.sort_unstable();
         if given != asked {
             return Err(format!(
-                "{command:?} has {given:?}; the URL asked {asked:?}"
+                "{command:?} has {given:?}; the URL asked {asked:?} (and the defaults \
+                 {defaults:?})"
             ));
         }
         Ok(flags.iter().map(|f| (*f).to_owned()).collect())
@@ -111,6 +135,14 @@ mod tests {
         }
     }
 
+    /// Chapter 7's defaults, as its `--help` states them.
+    fn defaults() -> BTreeMap<String, String> {
+        [("diffuse", "in-ball"), ("seed", "0"), ("width", "200")]
+            .into_iter()
+            .map(|(k, v)| (k.to_owned(), v.to_owned()))
+            .collect()
+    }
+
     #[test]
     fn the_path_carries_every_setting_and_asks_for_a_report() {
         assert_eq!(
@@ -123,8 +155,35 @@ mod tests {
     fn a_command_with_exactly_the_settings_gives_its_flags() {
         let command = "cargo run --release -p ch07-diffuse -- --diffuse lambertian --width 64 \
                        --seed 3";
-        let flags = ch07().flags_of(command).unwrap();
+        let flags = ch07().flags_of(command, &defaults()).unwrap();
         assert_eq!(flags.join(" "), "--diffuse lambertian --width 64 --seed 3");
+    }
+
+    #[test]
+    fn a_setting_at_its_default_may_be_left_out_or_given() {
+        let at_defaults = Case {
+            page: "ch07-diffuse",
+            settings: vec![("width", "64"), ("seed", "0"), ("diffuse", "in-ball")],
+        };
+        for (command, flags) in [
+            (
+                "cargo run --release -p ch07-diffuse -- --width 64",
+                "--width 64",
+            ),
+            (
+                "cargo run --release -p ch07-diffuse -- --width 64 --seed 0",
+                "--width 64 --seed 0",
+            ),
+        ] {
+            let got = at_defaults.flags_of(command, &defaults()).unwrap();
+            assert_eq!(got.join(" "), flags);
+        }
+        let book = Case {
+            page: "ch07-diffuse",
+            settings: vec![("width", "200"), ("seed", "0")],
+        };
+        let got = book.flags_of("cargo run --release -p ch07-diffuse", &defaults());
+        assert_eq!(got, Ok(vec![]));
     }
 
     #[test]
@@ -135,12 +194,17 @@ mod tests {
             "cargo run --release -p ch07-diffuse -- --width 64 --seed 3 --diffuse lambertian \
              --samples 8",
             "cargo run --release -p ch07-diffuse -- --width 64 --seed 4 --diffuse lambertian",
-            // Another chapter, no `--`, a flag without its value.
+            // A default given that the URL did not ask for.
+            "cargo run --release -p ch07-diffuse -- --width 64 --seed 3 --diffuse lambertian \
+             --height 100",
+            // Another chapter, no `--`, nothing after it, a flag without its value.
             "cargo run --release -p ch08-metal -- --width 64 --seed 3 --diffuse lambertian",
             "cargo run --release -p ch07-diffuse --width 64 --seed 3 --diffuse lambertian",
+            "cargo run --release -p ch07-diffuse --",
             "cargo run --release -p ch07-diffuse -- --width 64 --seed 3 --diffuse lambertian -q",
+            "cargo run --release -p ch07-diffuse",
         ] {
-            assert!(ch07().flags_of(command).is_err(), "{command}");
+            assert!(ch07().flags_of(command, &defaults()).is_err(), "{command}");
         }
     }
 
