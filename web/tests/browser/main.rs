@@ -126,10 +126,14 @@ fn chapter_page(site: &Site, case: &Case, n: usize) -> Result<(), String> {
         "{}: one thread changed the picture",
         case.label()
     );
+    // The binary states its time to the millisecond: a ratio of a few of them means nothing.
+    let ratio = match native_ms >= 5.0 {
+        true => format!("page/native {:.2}", page_ms / native_ms),
+        false => "too quick to compare".to_owned(),
+    };
     eprintln!(
-        "{:<60} page {page_ms:>8.1} ms, native on 1 thread {native_ms:>7.1} ms: page/native {:.2}",
-        case.label(),
-        page_ms / native_ms.max(0.001)
+        "{:<72} page {page_ms:>8.1} ms, native on 1 thread {native_ms:>7.1} ms: {ratio}",
+        case.label()
     );
     Ok(())
 }
@@ -214,17 +218,17 @@ fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
         other => return Err(format!("mistakes is not an array: {other:?}")),
     };
 
-    let (native_verdict, native_status, native_mistakes) =
-        native::check(&site.dir.join("fixtures"), fixture.name, &args);
-    if verdict != native_verdict || status != f64::from(native_status) {
+    let native = native::check(&site.dir.join("fixtures"), fixture.name, &args);
+    if verdict != native.line || status != f64::from(native.status) {
         return Err(format!(
-            "the page says {verdict:?} (status {status}); the command {native_verdict:?} \
-             (status {native_status})"
+            "the page says {verdict:?} (status {status}); the command {:?} (status {})",
+            native.line, native.status
         ));
     }
-    if mistakes != native_mistakes {
+    if mistakes != native.mistakes {
         return Err(format!(
-            "the page names {mistakes:?}; the command {native_mistakes:?}"
+            "the page names {mistakes:?}; the command {:?}",
+            native.mistakes
         ));
     }
     let expected_status = if fixture.mistake.is_some() { 1.0 } else { 0.0 };
@@ -234,8 +238,25 @@ fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
             fixture.mistake
         ));
     }
-    eprintln!("{:<60} {verdict}", fixture.name);
+    // The protocol does not promise the page's time; it is printed where the page gives it.
+    let page_ms = report
+        .number("ms")
+        .map_or("?".to_owned(), |ms| format!("{ms:.1}"));
+    eprintln!(
+        "check {:<50} page {page_ms:>8} ms, native on 1 thread {:>7.1} ms (the whole process): \
+         status {status}, {mistakes:?}",
+        fixture_label(fixture),
+        native.ms
+    );
     Ok(())
+}
+
+/// A fixture's name and the chapter the page is told, for the timing lines.
+fn fixture_label(fixture: &Fixture) -> String {
+    match fixture.chapter {
+        Some(n) => format!("{} chapter={n}", fixture.name),
+        None => fixture.name.to_owned(),
+    }
 }
 
 #[test]
@@ -278,9 +299,5 @@ fn the_check_page_says_what_the_check_command_says() {
             Some("upside-down"),
         ),
     ];
-    each(
-        &fixtures,
-        |f| f.name.to_owned(),
-        |f, n| check_page(&site, f, n),
-    );
+    each(&fixtures, fixture_label, |f, n| check_page(&site, f, n));
 }

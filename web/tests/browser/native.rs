@@ -148,20 +148,39 @@ fn read(file: &Path) -> Rgb {
     ppm::read_p3(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
 }
 
-/// What `check FILE [args]` says, run in `dir` so its verdict names the file as `file` is
-/// written: the first stdout line, the exit status, and the mistakes it names, best first.
-pub fn check(dir: &Path, file: &str, args: &[String]) -> (String, i32, Vec<String>) {
+/// What `check FILE [args]` says.
+pub struct Verdict {
+    /// The first line of stdout.
+    pub line: String,
+    /// The exit status.
+    pub status: i32,
+    /// The mistakes it names, best first.
+    pub mistakes: Vec<String>,
+    /// How long the process took, in milliseconds, on one thread as the page has.
+    pub ms: f64,
+}
+
+/// Runs `check FILE [args]` on one thread, in `dir` so its verdict names the file as `file` is
+/// written.
+pub fn check(dir: &Path, file: &str, args: &[String]) -> Verdict {
     let mut command = Command::new(exe("check"));
     command.current_dir(dir).arg(file).args(args);
+    // The check's work is in rayon's pool; one thread, to time it beside the page's one worker.
+    command.env("RAYON_NUM_THREADS", "1");
+    let started = Instant::now();
     let out = run(command, &[0, 1]);
+    let ms = started.elapsed().as_secs_f64() * 1e3;
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let verdict = stdout.lines().next().unwrap_or("").to_owned();
-    let mistakes = stdout
-        .lines()
-        .filter_map(|l| l.strip_prefix("mistake: "))
-        .map(|l| l.split(':').next().unwrap_or("").to_owned())
-        .collect();
-    (verdict, out.status.code().unwrap_or(-1), mistakes)
+    Verdict {
+        line: stdout.lines().next().unwrap_or("").to_owned(),
+        status: out.status.code().unwrap_or(-1),
+        mistakes: stdout
+            .lines()
+            .filter_map(|l| l.strip_prefix("mistake: "))
+            .map(|l| l.split(':').next().unwrap_or("").to_owned())
+            .collect(),
+        ms,
+    }
 }
 
 #[cfg(test)]

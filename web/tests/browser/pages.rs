@@ -11,13 +11,14 @@ pub struct Case {
     pub settings: Vec<(&'static str, &'static str)>,
 }
 
-/// Chapters 1 to 5: one ray through each pixel corner, so only the size (and 5's scene).
-const CORNERS: [(&str, &str); 2] = [("width", "48"), ("height", "24")];
-/// Chapters 6 to 12: a few samples, and a seed other than the default 0 so it is seen passed on.
+/// Chapters 1 to 5: one ray through each pixel corner, so only the size (and 5's scene). Not the
+/// book's size, so the page must pass it on; large enough that the times printed mean something.
+const CORNERS: [(&str, &str); 2] = [("width", "160"), ("height", "80")];
+/// Chapters 6 to 12: a seed other than the default 0, so it is seen passed on.
 const SAMPLED: [(&str, &str); 4] = [
-    ("width", "48"),
-    ("height", "24"),
-    ("samples", "4"),
+    ("width", "160"),
+    ("height", "80"),
+    ("samples", "16"),
     ("seed", "3"),
 ];
 
