@@ -134,6 +134,7 @@ impl Drop for Browser {
 mod tests {
     use super::*;
     use crate::{scratch, server::Server};
+    use std::sync::MutexGuard;
 
     /// A page that reports at once, or after a wait, or never.
     const PAGE: &str = r#"<!doctype html><title>dummy</title><script>
@@ -144,20 +145,24 @@ setTimeout(() => { if (!q.get('silent')) send({page: 'dummy', done: true, n: q.g
            Number(q.get('after') || 0));
 </script>"#;
 
-    /// The dummy site, its server and the browser binary.
-    fn setup(name: &str) -> (PathBuf, Server, PathBuf) {
+    /// The dummy site, its server and the browser binary, and the turn it takes with the pages'
+    /// tests (whose timings a browser of its own would slow).
+    fn setup(name: &str) -> (PathBuf, Server, PathBuf, MutexGuard<'static, ()>) {
+        let turn = crate::ONE_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
         let binary = binary().unwrap();
         let dir = scratch::dir(name);
         std::fs::create_dir_all(dir.join("site")).unwrap();
         std::fs::write(dir.join("site/dummy.html"), PAGE).unwrap();
         let server = Server::start(&dir.join("site"), &dir.join("site"));
-        (dir, server, binary)
+        (dir, server, binary, turn)
     }
 
     #[test]
     #[ignore = "needs chromium"]
     fn a_page_that_reports_is_heard_and_one_that_does_not_times_out() {
-        let (dir, server, binary) = setup("chromium");
+        let (dir, server, binary, _turn) = setup("chromium");
         let open = |query: &str, n: u32| {
             let url = server.url(&format!("/dummy.html?{query}"));
             let (profile, log) = (
@@ -186,7 +191,7 @@ setTimeout(() => { if (!q.get('silent')) send({page: 'dummy', done: true, n: q.g
     #[test]
     #[ignore = "needs chromium"]
     fn a_browser_that_dies_ends_the_wait_at_once() {
-        let (dir, server, binary) = setup("chromium-dies");
+        let (dir, server, binary, _turn) = setup("chromium-dies");
         // `--version` makes it print and exit: the wait must see that, not sit out the timeout.
         let mut browser = Browser::open(&binary, "--version", &dir.join("p"), &dir.join("v.log"));
         let started = Instant::now();

@@ -23,7 +23,7 @@ use std::time::Duration;
 /// How long a page may take to report: a small render takes a second or two.
 const PATIENCE: Duration = Duration::from_secs(60);
 
-/// The pages' tests take turns, so neither's timings include the other's work.
+/// The tests that open a browser take turns, so no page's time includes another's work.
 static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
 
 /// What one test's pages need: the built book served, the browser, and a folder of its own.
