@@ -79,6 +79,11 @@
     canvas.getContext("2d").putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), width, height), 0, 0);
   }
 
+  // 25 246 183, as the command line's statistics line groups digits.
+  function thousands(n) {
+    return String(n).replace(/\B(?=(\d{3})+(?!\d))/g, "\u00a0");
+  }
+
   function seconds(ms) {
     return (ms / 1000).toFixed(ms < 10000 ? 2 : 1) + " s";
   }
@@ -168,9 +173,18 @@
       delete canvas.dataset.fnv1a64;
       delete canvas.dataset.error;
       const started = performance.now();
+      // The longest wait between two frames: the page promises one at least every 200 ms.
+      let shown = null;
+      let first = 0;
+      let gap = 0;
       status.textContent = "starting…";
       running = work({ kind: "render", page, query: q.toString() }, (f) => {
+        const now = performance.now();
+        if (shown === null) first = now - started;
+        else gap = Math.max(gap, now - shown);
+        shown = now;
         paint(canvas, f.width, f.height, f.rgba);
+        command.textContent = f.command;
         const done = f.samples + (f.rows > 0 ? f.rows / f.height : 0);
         status.textContent = `${done.toFixed(1)} of ${f.total} samples a pixel · ${seconds(performance.now() - started)}`;
       });
@@ -182,12 +196,16 @@
         paint(canvas, a.width, a.height, m.rgba);
         const digest = fnv1a64(rgbOf(canvas));
         canvas.dataset.ms = m.ms.toFixed(1);
+        canvas.dataset.frameGap = gap.toFixed(1);
+        canvas.dataset.firstFrame = first.toFixed(1);
         canvas.dataset.command = a.command;
         canvas.dataset.fnv1a64 = digest;
         canvas.dataset.done = "1";
         command.textContent = a.command;
-        status.textContent = `${a.samples} of ${a.samples} samples a pixel · ${a.width}×${a.height} · ${seconds(m.ms)} · ${a.rays} rays`;
-        report({ page, done: true, fnv1a64: digest, ms: m.ms, command: a.command });
+        const sampling = controls.sampled ? `${a.samples} of ${a.samples} samples a pixel` : "one sample at each pixel's corner";
+        const rays = a.rays > 0 ? ` · ${thousands(a.rays)} rays` : "";
+        status.textContent = `${sampling} · ${a.width}×${a.height} · ${seconds(m.ms)}${rays}`;
+        report({ page, done: true, fnv1a64: digest, ms: m.ms, command: a.command, frame_gap_ms: gap, first_frame_ms: first });
       }).catch((error) => {
         if (running !== mine) return;
         canvas.dataset.error = error.message;

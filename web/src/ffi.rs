@@ -158,6 +158,8 @@ pub extern "C" fn render() -> u32 {
         Ok(l) => l,
         Err(e) => return error(&e),
     };
+    // Readable from the first frame on, so the page shows the command while it renders.
+    answer(object(&[("command", string(&live.command()))]), None);
     let gamma = chapter::draw_gamma(&live);
     let last = AtomicU64::new(f64::NEG_INFINITY.to_bits());
     let mut settings = live.settings();

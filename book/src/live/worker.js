@@ -10,10 +10,12 @@ function memory(ptr, len) {
   return new Uint8Array(wasm.memory.buffer, ptr, len);
 }
 
-// Called by the render as it converges: the picture so far, copied out and handed to the page.
+// Called by the render as it converges: the picture so far, copied out and handed to the page,
+// with the command line the render answers before it starts.
 function frame(ptr, width, height, samples, rows, total) {
   const rgba = memory(ptr, width * height * 4).slice();
-  postMessage({ kind: "frame", width, height, samples, rows, total, rgba }, [rgba.buffer]);
+  const command = answer().command;
+  postMessage({ kind: "frame", width, height, samples, rows, total, rgba, command }, [rgba.buffer]);
 }
 
 async function load() {
