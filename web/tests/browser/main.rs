@@ -301,3 +301,94 @@ fn the_check_page_says_what_the_check_command_says() {
     ];
     each(&fixtures, fixture_label, |f, n| check_page(&site, f, n));
 }
+
+/// A file the check cannot use, and what the page must answer as the command does: status 2
+/// and the command's one line on stderr.
+fn bad_file_page(site: &Site, name: &str, bytes: &[u8], n: usize) -> Result<(), String> {
+    let dir = site.dir.join("fixtures");
+    std::fs::write(dir.join(name), bytes).map_err(|e| format!("{name}: {e}"))?;
+    let report = site.report(
+        &format!("/check.html?file=/fixtures/{name}&report=1"),
+        "check",
+        n,
+    )?;
+    let verdict = string(&report, "verdict")?;
+    let status = number(&report, "status")?;
+    let out = std::process::Command::new(native::exe("check"))
+        .current_dir(&dir)
+        .arg(name)
+        .output()
+        .map_err(|e| format!("check: {e}"))?;
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let line = stderr.lines().next().unwrap_or("");
+    if out.status.code() != Some(2) || status != 2.0 || verdict != line {
+        return Err(format!(
+            "the page says {verdict:?} (status {status}); the command {line:?} (status {:?})",
+            out.status.code()
+        ));
+    }
+    eprintln!("check {name:<50} bad input, as the command: {line}");
+    Ok(())
+}
+
+/// A PNG of a few dozen bytes whose header claims `side` × `side` pixels (10 000 × 10 000 is
+/// the 100-megapixel file a page must refuse in words, not by running out of memory).
+fn huge_png(side: u32) -> Vec<u8> {
+    // The data is a zlib header and nothing more: the header alone must be refused, before
+    // anything is decoded.
+    let chunk = |kind: &[u8], data: &[u8]| {
+        let mut c = (data.len() as u32).to_be_bytes().to_vec();
+        c.extend_from_slice(kind);
+        c.extend_from_slice(data);
+        let crc = crc32(&c[4..]);
+        c.extend_from_slice(&crc.to_be_bytes());
+        c
+    };
+    let mut header = side.to_be_bytes().to_vec();
+    header.extend_from_slice(&side.to_be_bytes());
+    header.extend_from_slice(&[8, 2, 0, 0, 0]);
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend(chunk(b"IHDR", &header));
+    png.extend(chunk(b"IDAT", &[0x78, 0x01]));
+    png.extend(chunk(b"IEND", &[]));
+    png
+}
+
+/// CRC-32 (ISO-HDLC), as PNG's chunks carry it.
+fn crc32(bytes: &[u8]) -> u32 {
+    !bytes.iter().fold(!0u32, |mut c, &b| {
+        c ^= u32::from(b);
+        for _ in 0..8 {
+            c = if c & 1 == 1 {
+                0xedb8_8320 ^ (c >> 1)
+            } else {
+                c >> 1
+            };
+        }
+        c
+    })
+}
+
+#[test]
+fn the_crc_of_png_is_the_published_one() {
+    assert_eq!(crc32(b"123456789"), 0xcbf4_3926);
+    assert_eq!(crc32(b"IEND"), 0xae42_6082);
+}
+
+#[test]
+#[ignore = "needs the built book (book/build.sh) and chromium"]
+fn the_check_page_refuses_bad_files_in_the_commands_words() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let site = Site::start("bad-files");
+    native::exe("check");
+    let files: [(&str, Vec<u8>); 3] = [
+        ("notes.ppm", b"these are my notes, not a picture\n".to_vec()),
+        ("cut-short.ppm", b"P3\n4 2\n255\n255 0 0  0 255".to_vec()),
+        ("huge.png", huge_png(10_000)),
+    ];
+    each(
+        &files,
+        |f| f.0.to_owned(),
+        |f, n| bad_file_page(&site, f.0, &f.1, n),
+    );
+}
