@@ -392,3 +392,36 @@ fn the_check_page_refuses_bad_files_in_the_commands_words() {
         |f, n| bad_file_page(&site, f.0, &f.1, n),
     );
 }
+
+#[test]
+#[ignore = "needs the built book (book/build.sh) and chromium"]
+fn a_setting_over_the_pages_limits_is_refused_in_words() {
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let site = Site::start("limits");
+    let cases = [
+        (
+            "/ch07-diffuse.html?width=5000&report=1",
+            "width=5000: expected a whole number from 1 to 1200",
+        ),
+        (
+            "/ch04-sphere.html?samples=4&report=1",
+            "chapter 4's page has no setting samples",
+        ),
+        (
+            "/ch08-metal.html?bug=acne&report=1",
+            "bug=acne: chapter 8 shows fuzz-absorbed",
+        ),
+    ];
+    each(
+        &cases,
+        |c| c.0.to_owned(),
+        |&(path, said), n| {
+            let page = path.trim_start_matches('/').split('.').next().unwrap_or("");
+            match site.report(path, page, n) {
+                Ok(report) => Err(format!("the page rendered instead: {report:?}")),
+                Err(e) if e.ends_with(&format!("the page reported an error: {said}")) => Ok(()),
+                Err(e) => Err(e),
+            }
+        },
+    );
+}
