@@ -221,7 +221,8 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
     }
     // All small blocks together: Wilson–Hilferty's normal approximation of χ².
     let k = dof.max(1) as f64;
-    let wh = ((chi2 / k).cbrt() - (1.0 - 2.0 / (9.0 * k))) / (2.0 / (9.0 * k)).sqrt();
+    // libm throughout the check, so the page's verdict is the command's to the last digit.
+    let wh = (libm::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / (2.0 / (9.0 * k)).sqrt();
     let wh_limit = sidak(1, 2.0 * ALPHA);
     if wh >= wh_limit {
         failed.push((

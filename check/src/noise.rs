@@ -31,12 +31,12 @@ pub fn estimate(picture: &Picture, m: &Moments, encoding: Encoding) -> Option<u3
             if !(0.01..0.99).contains(&mu) {
                 continue;
             }
-            let slope = scale * p * mu.powf(p - 1.0);
+            let slope = scale * p * libm::pow(mu, p - 1.0);
             let spread2 = slope * slope * var;
             if spread2 < VISIBLE * VISIBLE {
                 continue;
             }
-            let level = scale * mu.powf(p) - 0.5;
+            let level = scale * libm::pow(mu, p) - 0.5;
             let r = f64::from(picture.levels[3 * i + k]) - level;
             cells.push((r * r, spread2));
         }
@@ -74,7 +74,7 @@ pub fn round_nicely(n: f64) -> u32 {
     if n < 10.0 {
         return n.round().max(1.0) as u32;
     }
-    let magnitude = 10f64.powf(n.log10().floor() - 1.0);
+    let magnitude = libm::pow(10.0, libm::log10(n).floor() - 1.0);
     ((n / magnitude).round() * magnitude) as u32
 }
 
