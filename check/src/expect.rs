@@ -34,6 +34,20 @@ impl Encoding {
         }
     }
 
+    /// `c` raised to the encoding's power. The book's two powers by their own operations: a
+    /// square root is `powf(0.5)` to the bit (IEEE's correctly rounded root; the C library's
+    /// `pow` and the `libm` of WebAssembly return it too) at a fraction of the cost, and the
+    /// expected levels call this tens of times a channel.
+    #[must_use]
+    pub fn curve(self, c: f64) -> f64 {
+        match self.power {
+            1.0 => c,
+            // Plus zero: `pow` takes −0 to +0, the root keeps its sign.
+            0.5 => c.sqrt() + 0.0,
+            p => c.powf(p),
+        }
+    }
+
     /// The level of a linear channel that is exactly `c`.
     #[must_use]
     pub fn level(self, c: f64) -> f64 {
@@ -42,7 +56,7 @@ impl Encoding {
         if self.wrap && c >= FULL {
             return 0.0;
         }
-        let q = (self.scale() * c.powf(self.power)).floor();
+        let q = (self.scale() * self.curve(c)).floor();
         if self.wrap && q >= 256.0 {
             q - 256.0
         } else {
@@ -75,6 +89,22 @@ pub struct Expected {
 /// The distribution of the learner's levels, for a learner who took `samples` samples per pixel.
 #[must_use]
 pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
+    distribution(m, encoding, samples, true)
+}
+
+/// The learner's mean levels as [`expected`] gives them, with `noise`'s variances: half the
+/// work, for a hypothesis judged in another picture's noise.
+#[must_use]
+pub fn expected_in(m: &Moments, encoding: Encoding, samples: u32, noise: &Expected) -> Expected {
+    Expected {
+        variance: noise.variance.clone(),
+        pixel_variance: noise.pixel_variance.clone(),
+        ..distribution(m, encoding, samples, false)
+    }
+}
+
+/// The mean levels, and with `spread` their variances (else 0).
+fn distribution(m: &Moments, encoding: Encoding, samples: u32, spread: bool) -> Expected {
     use rayon::prelude::*;
     let n = f64::from(samples.max(1));
     let ours = f64::from(m.samples.max(1));
@@ -91,16 +121,29 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
                 // twice the level at the learner's noise less the level at both); its spread
                 // from both, robustly.
                 let (e_n, _) = level_moments(mu[k], (raw[k] / n).sqrt(), encoding);
-                let (e_both, _) = level_moments(mu[k], (raw[k] * both).sqrt(), encoding);
+                let sd_both = (raw[k] * both).sqrt();
+                let (e_both, v_both) = level_moments(mu[k], sd_both, encoding);
                 let e = 2.0 * e_n - e_both;
-                let (_, v) = level_moments(mu[k], (var[k] * both).sqrt(), encoding);
+                if !spread {
+                    return (e, 0.0, 0.0);
+                }
+                // The same spread gives the same moments: each computed once.
+                let again = |sd: f64, known: (f64, f64)| {
+                    if sd.to_bits() == known.0.to_bits() {
+                        known.1
+                    } else {
+                        level_moments(mu[k], sd, encoding).1
+                    }
+                };
+                let sd = (var[k] * both).sqrt();
+                let v = again(sd, (sd_both, v_both));
                 let rare = if m.samples > 1 {
                     // A path as bright as the sky or as dark as black.
                     mu[k].max(1.0 - mu[k]).clamp(0.0, 1.0).powi(2) / ours
                 } else {
                     0.0
                 };
-                let (_, vp) = level_moments(mu[k], (var[k].max(rare) * both).sqrt(), encoding);
+                let vp = again((var[k].max(rare) * both).sqrt(), (sd, v));
                 (e, v, vp)
             })
         })
@@ -128,7 +171,7 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     }
     let scale = encoding.scale();
     let top = if encoding.wrap { 256 } else { encoding.maxval };
-    let level_of = |c: f64| scale * c.clamp(0.0, 1.0).powf(encoding.power);
+    let level_of = |c: f64| scale * encoding.curve(c.clamp(0.0, 1.0));
     let lo = level_of(mu - 6.0 * sd).floor().max(0.0) as u32;
     let hi = (level_of(mu + 6.0 * sd).ceil() as u32).min(top);
     // Spread over many levels, the quantiser is as good as continuous (its error in the mean
@@ -201,7 +244,7 @@ fn smooth_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let scale = encoding.scale();
     let f = |x: f64| {
         let c = (mu + std::f64::consts::SQRT_2 * sd * x).clamp(0.0, 1.0);
-        scale * c.powf(encoding.power)
+        scale * encoding.curve(c)
     };
     let (mut e, mut e2) = (0.0, 0.0);
     for (x, w) in X.iter().zip(W) {

@@ -50,18 +50,29 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
         return outcome;
     }
     // The nearest scene that matches; else the nearest a mistake explains; else the nearest.
-    let mut tried = Vec::new();
+    // The book's pictures first, each a render: the mistakes, many renders, only if none
+    // matches.
+    let mut begun = Vec::new();
     for &(scene, distance) in near.iter().take(TRIED) {
         if distance > 2.0 * best.1 + 4.0 {
             break;
         }
-        let mut outcome = run::check_scene(picture, scene, request);
-        outcome.notes.insert(0, looks_like(scene));
-        if outcome.matches {
+        let b = run::begin(picture, scene, request);
+        if b.matches() {
+            let mut outcome = b.finish();
+            outcome.notes.insert(0, looks_like(scene));
+            return outcome;
+        }
+        begun.push(b);
+    }
+    let mut tried = Vec::new();
+    for b in begun {
+        let mut outcome = b.finish();
+        outcome.notes.insert(0, looks_like(outcome.scene));
+        if outcome.fully_explained() {
             return outcome;
         }
         tried.push(outcome);
     }
-    let explained = tried.iter().position(|o| o.fully_explained());
-    tried.swap_remove(explained.unwrap_or(0))
+    tried.swap_remove(0)
 }

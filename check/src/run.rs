@@ -2,7 +2,7 @@
 
 use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
-use crate::expect::{Encoding, Expected, expected};
+use crate::expect::{Encoding, Expected, expected, expected_in};
 use crate::judge::{Judgement, judge_exact, judge_noisy};
 use crate::mistake::{self, Change, Mistake};
 use crate::noise;
@@ -21,8 +21,12 @@ pub const MOST_SAMPLES: u32 = 128;
 /// Samples per pixel of the first look at each rendered mistake; the best few are then
 /// rendered again at the full count.
 pub const FIRST_LOOK: u32 = 16;
-/// How many rendered mistakes get the second, full look.
+/// How many rendered mistakes get the second, full look, at most.
 pub const SECOND_LOOK: usize = 3;
+/// A rendered mistake gets the second look if its first look's distance is at most this many
+/// times the best one's: further off, it is so far behind that the full count cannot bring it
+/// level (a first look's distance over thousands of blocks varies by a few per cent).
+pub const NEAR: f64 = 2.0;
 
 /// What the learner asked.
 #[derive(Clone, Debug, Default)]
@@ -224,18 +228,36 @@ fn flip(e: &Expected, rows: bool) -> Expected {
     }
 }
 
+/// A check of one scene begun: the book's picture rendered and judged, the mistakes not yet.
+pub struct Begun<'a> {
+    renders: Renders<'a>,
+    outcome: Outcome,
+    candidates: Vec<Mistake>,
+    encoding: Encoding,
+    stated: Option<u32>,
+    disagrees: bool,
+}
+
 /// Checks `picture` against `scene`.
 #[must_use]
 pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcome {
+    begin(picture, scene, request).finish()
+}
+
+/// Renders the book's picture of `scene` and judges `picture` against it.
+#[must_use]
+pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun<'a> {
     let stated = request.samples.or(scene.book_samples());
     let ours = stated.map_or(1, |n| n.clamp(FEWEST_SAMPLES, MOST_SAMPLES));
     let candidates = mistake::candidates(scene, picture.width, picture.height, picture.maxval);
+    // The bar counts the book's render and, at most, every rendered mistake's two looks; a
+    // check that needs fewer ends early.
     let distinct_renders = 1
-        + SECOND_LOOK
-        + candidates
-            .iter()
-            .filter(|m| matches!(m.change, Change::Render(_)))
-            .count();
+        + (SECOND_LOOK + 1)
+            * candidates
+                .iter()
+                .filter(|m| matches!(m.change, Change::Render(_)))
+                .count();
     let mut renders = Renders {
         picture,
         scene,
@@ -267,10 +289,10 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
     if let (true, Some(e)) = (disagrees, estimate) {
         notes.push(format!("your image is as noisy as about {e} spp"));
     }
-    let mut outcome = Outcome {
+    let outcome = Outcome {
         scene,
         matches: book.pass,
-        book: book.clone(),
+        book,
         samples: stated,
         estimate,
         notes,
@@ -278,102 +300,159 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
         nearest: Vec::new(),
         expected: book_expected,
     };
-    if book.pass {
-        renders.bar.finish_and_clear();
-        return outcome;
+    Begun {
+        renders,
+        outcome,
+        candidates,
+        encoding,
+        stated,
+        disagrees,
     }
-    let mut all = candidates;
-    if let (true, Some(e), Some(s)) = (disagrees, estimate, stated) {
-        all.push(mistake::samples(e, s));
+}
+
+impl Begun<'_> {
+    /// Whether the picture matches the book's.
+    #[must_use]
+    pub fn matches(&self) -> bool {
+        self.outcome.matches
     }
-    let full = renders.ours;
-    let book_fit = if scene.book_samples().is_none() {
-        book.score
-    } else {
-        fit(picture, &outcome.expected, &outcome.expected)
-    };
-    let book_e = outcome.expected.clone();
-    let exact = scene.book_samples().is_none();
-    let rank = |renders: &mut Renders<'_>, m: &Mistake| {
-        let e = expected_under(renders, &book_e, m.change, encoding, samples);
-        let mut j = judge(picture, scene, &e);
-        if !exact {
-            // Ranked by how well the means fit, in the book's noise for all: a hypothesis
-            // rendered with fewer samples (or more noise) must not look better for its noise.
-            j.score = fit(picture, &e, &book_e);
+
+    /// Ranks the mistakes (none if the picture matches) and says what the check found.
+    #[must_use]
+    pub fn finish(self) -> Outcome {
+        let Begun {
+            mut renders,
+            mut outcome,
+            candidates,
+            encoding,
+            stated,
+            disagrees,
+        } = self;
+        if outcome.matches {
+            renders.bar.finish_and_clear();
+            return outcome;
         }
-        j
-    };
-    // A first look at every mistake, the rendered ones at few samples.
-    renders.ours = full.min(FIRST_LOOK);
-    let mut ranked: Vec<Ranked> = all
-        .into_iter()
-        .map(|m| {
-            let judgement = if matches!(m.change, Change::Render(_)) {
-                rank(&mut renders, &m)
-            } else {
-                renders.ours = full;
-                let j = rank(&mut renders, &m);
-                renders.ours = full.min(FIRST_LOOK);
-                j
-            };
-            Ranked {
-                judgement,
-                mistake: m,
+        let (picture, scene) = (renders.picture, renders.scene);
+        let samples = stated.unwrap_or(1);
+        let mut all = candidates;
+        if let (true, Some(e), Some(s)) = (disagrees, outcome.estimate, stated) {
+            all.push(mistake::samples(e, s));
+        }
+        let full = renders.ours;
+        let exact = scene.book_samples().is_none();
+        let book_e = outcome.expected.clone();
+        let book_fit = if exact {
+            outcome.book.score
+        } else {
+            fit(picture, &book_e, &book_e)
+        };
+        let rank = |renders: &mut Renders<'_>, m: &Mistake| {
+            let e = expected_under(renders, &book_e, m.change, encoding, samples);
+            let mut j = judge(picture, scene, &e);
+            if !exact {
+                // Ranked by how well the means fit, in the book's noise for all: a hypothesis
+                // rendered with fewer samples (or more noise) must not look better for its noise.
+                j.score = fit(picture, &e, &book_e);
             }
-        })
-        .collect();
-    ranked.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
-    // A second look at the best rendered ones, at the full count.
-    renders.ours = full;
-    let mut again = 0;
-    for r in &mut ranked {
-        if again == SECOND_LOOK {
-            break;
+            j
+        };
+        let (rendered, made): (Vec<Mistake>, Vec<Mistake>) = all
+            .into_iter()
+            .partition(|m| matches!(m.change, Change::Render(_)));
+        // The mistakes made from the book's own render cost no render: judged first, at the
+        // full count.
+        let mut ranked: Vec<Ranked> = made
+            .into_iter()
+            .map(|m| Ranked {
+                judgement: rank(&mut renders, &m),
+                mistake: m,
+            })
+            .collect();
+        // One that changes the picture and matches it outright explains it: the rendered ones,
+        // each a small change of the book's picture, cannot match it too. (More noise can look
+        // like a rendered mistake, so another sample count does not stop the search.)
+        let made_matches = ranked
+            .iter()
+            .any(|r| r.judgement.pass && !matches!(r.mistake.change, Change::Samples(_)));
+        if !made_matches && full <= FIRST_LOOK {
+            // Unsampled (chapters 1 to 5): one look is exact.
+            ranked.extend(rendered.into_iter().map(|m| Ranked {
+                judgement: rank(&mut renders, &m),
+                mistake: m,
+            }));
+        } else if !made_matches {
+            // A first look at every rendered mistake at few samples, its means judged in the
+            // book's noise; then a second at the full count for the best and those near it.
+            renders.ours = FIRST_LOOK;
+            let mut first: Vec<Ranked> = rendered
+                .into_iter()
+                .map(|m| {
+                    let Change::Render(v) = m.change else {
+                        unreachable!("a rendered mistake")
+                    };
+                    let e = expected_in(renders.get(v), encoding, samples, &book_e);
+                    let mut judgement = judge(picture, scene, &e);
+                    judgement.score = fit(picture, &e, &book_e);
+                    // Our few samples' noise is not in the variances: no match from this look.
+                    judgement.pass = false;
+                    Ranked {
+                        judgement,
+                        mistake: m,
+                    }
+                })
+                .collect();
+            first.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
+            renders.ours = full;
+            let best = first.first().map_or(0.0, |r| r.judgement.score);
+            for r in first.iter_mut().take(SECOND_LOOK) {
+                if r.judgement.score <= NEAR * best {
+                    r.judgement = rank(&mut renders, &r.mistake);
+                }
+            }
+            ranked.extend(first);
         }
-        if matches!(r.mistake.change, Change::Render(_)) && full > FIRST_LOOK {
-            r.judgement = rank(&mut renders, &r.mistake);
-            again += 1;
+        renders.bar.finish_and_clear();
+        ranked.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
+        let (explained, rest): (Vec<Ranked>, Vec<Ranked>) =
+            ranked.into_iter().partition(|r| r.judgement.pass);
+        outcome.explained = dedup(explained);
+        let mut rest = rest;
+        if outcome.explained.is_empty() {
+            let (mostly, others): (Vec<Ranked>, Vec<Ranked>) = rest.into_iter().partition(|r| {
+                // More noise explains any difference: only a change of the picture can.
+                !matches!(r.mistake.change, Change::Samples(_))
+                    && r.judgement.score <= MOSTLY * book_fit
+            });
+            outcome.explained = dedup(mostly);
+            rest = others;
         }
-    }
-    ranked.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
-    let (explained, rest): (Vec<Ranked>, Vec<Ranked>) =
-        ranked.into_iter().partition(|r| r.judgement.pass);
-    outcome.explained = dedup(explained);
-    let mut rest = rest;
-    if outcome.explained.is_empty() {
-        let (mostly, others): (Vec<Ranked>, Vec<Ranked>) = rest.into_iter().partition(|r| {
-            // More noise explains any difference: only a change of the picture can.
-            !matches!(r.mistake.change, Change::Samples(_))
-                && r.judgement.score <= MOSTLY * book_fit
-        });
-        outcome.explained = dedup(mostly);
-        rest = others;
-    }
-    // The noise of a picture with another mistake says little about its sample count.
-    if let Some(best) = outcome.explained.first()
-        && !matches!(best.mistake.change, Change::Samples(_))
-    {
+        // The noise of a picture with another mistake says little about its sample count.
+        if let Some(best) = outcome.explained.first()
+            && !matches!(best.mistake.change, Change::Samples(_))
+        {
+            outcome
+                .notes
+                .retain(|n| !n.starts_with("your image is as noisy"));
+        }
+        if !outcome.fully_explained() {
+            // The nearest ones that at least halve the book's distance.
+            outcome.nearest = dedup(
+                rest.into_iter()
+                    .filter(|r| r.judgement.score < 0.5 * book_fit)
+                    .collect(),
+            );
+            outcome.nearest.truncate(3);
+        }
         outcome
-            .notes
-            .retain(|n| !n.starts_with("your image is as noisy"));
     }
-    if !outcome.fully_explained() {
-        // The nearest ones that at least halve the book's distance.
-        outcome.nearest = dedup(
-            rest.into_iter()
-                .filter(|r| r.judgement.score < 0.5 * book_fit)
-                .collect(),
-        );
-        outcome.nearest.truncate(3);
-    }
-    outcome
 }
 
 /// The mean χ² of small blocks of `e`'s means against the picture, in `book`'s variances.
 fn fit(picture: &Picture, e: &Expected, book: &Expected) -> f64 {
+    // The blocks' z-scores divide by the pixels' variance: the book's too.
     let same_noise = Expected {
         variance: book.variance.clone(),
+        pixel_variance: book.pixel_variance.clone(),
         ..e.clone()
     };
     let (_, _, z) = crate::judge::block_z(picture, &same_noise, crate::judge::BLOCKS[0]);
