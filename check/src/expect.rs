@@ -44,7 +44,7 @@ impl Encoding {
             1.0 => c,
             // Plus zero: `pow` takes −0 to +0, the root keeps its sign.
             0.5 => c.sqrt() + 0.0,
-            p => c.powf(p),
+            p => libm::pow(c, p),
         }
     }
 
@@ -185,7 +185,7 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
             1.0 => x,
             0.5 => x * x,
             0.25 => (x * x) * (x * x),
-            p => x.powf(1.0 / p),
+            p => libm::pow(x, 1.0 / p),
         }
     };
     // Levels up to `lo` are certainly reached: their terms sum to lo and lo².
@@ -287,7 +287,7 @@ pub fn erfc(x: f64) -> f64 {
                         + t * (0.278_868_07
                             + t * (-1.135_203_98
                                 + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
-    let r = t * poly.exp();
+    let r = t * libm::exp(poly);
     if x >= 0.0 { r } else { 2.0 - r }
 }
 
@@ -330,7 +330,8 @@ mod tests {
         };
         let (mut s, mut s2, n) = (0.0, 0.0, 200_000);
         for _ in 0..n {
-            let z = (-2.0 * uniform().ln()).sqrt() * (2.0 * std::f64::consts::PI * uniform()).cos();
+            let z = (-2.0 * libm::log(uniform())).sqrt()
+                * libm::cos(2.0 * std::f64::consts::PI * uniform());
             let q = BOOK.level(mu + sd * z);
             s += q;
             s2 += q * q;
