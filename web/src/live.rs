@@ -5,6 +5,7 @@ use check::scene::Scene;
 use clap::ValueEnum;
 use common::book::diffuse::Diffuse;
 use common::museum::bug::{Bug, Exhibit};
+pub use common::museum::flag::name;
 use common::plumbing::cli::parse_seed;
 use common::plumbing::render::RenderSettings;
 
@@ -182,13 +183,6 @@ impl Live {
         }
         line
     }
-}
-
-/// A mistake's name on the command line and in the URL (`cos3-diffuse`).
-#[must_use]
-pub fn name(bug: Bug) -> String {
-    bug.to_possible_value()
-        .map_or_else(String::new, |v| v.get_name().to_owned())
 }
 
 #[cfg(test)]

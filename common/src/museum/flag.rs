@@ -46,7 +46,8 @@ impl<const CHAPTER: u32> BugArgs<CHAPTER> {
 }
 
 /// A mistake's name on the command line (`cos3-diffuse`).
-fn name(bug: Bug) -> String {
+#[must_use]
+pub fn name(bug: Bug) -> String {
     bug.to_possible_value()
         .as_ref()
         .map_or_else(String::new, |v: &PossibleValue| v.get_name().to_owned())

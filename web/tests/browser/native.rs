@@ -7,21 +7,14 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 use std::time::Instant;
 
-/// The twelve chapter packages, whose binaries share their names.
-pub const CHAPTERS: [&str; 12] = [
-    "ch01-output-image",
-    "ch02-vec3",
-    "ch03-rays-background",
-    "ch04-sphere",
-    "ch05-normals",
-    "ch06-antialiasing",
-    "ch07-diffuse",
-    "ch08-metal",
-    "ch09-dielectric",
-    "ch10-camera",
-    "ch11-defocus",
-    "ch12-cover",
-];
+/// The twelve chapter packages, whose binaries share their names: the check's list of them.
+pub fn chapters() -> impl Iterator<Item = &'static str> {
+    (1..=12).map(|n| {
+        check::scene::Scene::of_chapter(n, None)
+            .expect("a chapter of the book")
+            .package()
+    })
+}
 
 /// The workspace's root folder.
 pub fn root() -> PathBuf {
@@ -51,7 +44,7 @@ pub fn exe(name: &str) -> PathBuf {
             .arg(root().join("Cargo.toml"))
             .arg("--target-dir")
             .arg(&target);
-        for package in CHAPTERS.iter().chain(&["check"]) {
+        for package in chapters().chain(["check"]) {
             cargo.args(["-p", package]);
         }
         let started = Instant::now();

@@ -212,7 +212,7 @@ mod tests {
     #[test]
     fn every_chapter_is_opened() {
         let cases = cases();
-        for chapter in crate::native::CHAPTERS {
+        for chapter in crate::native::chapters() {
             assert!(cases.iter().any(|c| c.page == chapter), "{chapter}");
         }
     }
