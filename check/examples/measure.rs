@@ -125,7 +125,7 @@ fn main() {
     }
     println!("false alarms, all: {alarms}/{trials}");
     // Power.
-    let cpp_mistakes: [(&str, &str, &str); 10] = [
+    let cpp_mistakes: [(&str, &str, &str); 11] = [
         ("LEARNER_ACNE", "7", "acne"),
         ("LEARNER_NO_GAMMA", "7", "no-gamma"),
         ("LEARNER_LAMBERT", "7", "cos3-diffuse"),
@@ -136,6 +136,7 @@ fn main() {
         ("LEARNER_MIRRORED", "9", "mirrored"),
         ("LEARNER_BGR", "8", "channel-order"),
         ("LEARNER_WRAP", "7", "wrap"),
+        ("LEARNER_WRAP_TEXT", "9", "wrap"),
     ];
     for (define, scene, name) in cpp_mistakes {
         let (mut differs, mut first) = (0, 0);

@@ -63,6 +63,33 @@ pub struct Moments {
     pub raw_variance: Vec<[f64; 3]>,
     /// Samples per pixel behind the means (1 for the unsampled chapters).
     pub samples: u32,
+    /// The levels measured in groups of the learner's count, if asked for (see [`Grouping`]).
+    pub grouped: Option<Grouped>,
+}
+
+/// How to measure the learner's levels directly: our samples of each pixel taken in
+/// consecutive groups of the learner's count, each group's mean colour written as a level.
+#[derive(Clone, Copy)]
+pub struct Grouping<'a> {
+    /// The learner's samples per pixel.
+    pub samples: u32,
+    /// The level the learner's program writes for a mean colour channel.
+    pub level: &'a (dyn Fn(f64) -> f64 + Sync),
+}
+
+/// Each pixel's mean level over its groups: the learner's expected level measured, whatever
+/// the distribution of its samples (a normal model misjudges the rare bright paths of glass at
+/// a few samples, and a block of them adds the error up).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grouped {
+    /// The learner's samples per pixel the groups were of.
+    pub samples: u32,
+    /// How many groups each pixel had.
+    pub groups: u32,
+    /// Each pixel's mean level over its groups.
+    pub mean: Vec<[f64; 3]>,
+    /// The variance of one group's level about that mean (0 with fewer than two groups).
+    pub variance: Vec<[f64; 3]>,
 }
 
 /// The book's settings for rendering `scene` at `width` × `height` with `samples` samples per
@@ -79,20 +106,67 @@ pub fn settings(scene: Scene, width: u32, height: u32, samples: u32, seed: u64) 
 /// Renders `scene` the way `variant` says, with `settings`, recording every sample's square too.
 #[must_use]
 pub fn moments(scene: Scene, variant: Variant, settings: &RenderSettings) -> Moments {
+    moments_grouped(scene, variant, settings, None)
+}
+
+/// A running sum kept in an atomic's bits: each pixel's samples are drawn on one thread, so a
+/// plain load and store add without a race.
+fn add(cell: &AtomicU64, x: f64) {
+    let b = cell.load(Ordering::Relaxed);
+    cell.store((f64::from_bits(b) + x).to_bits(), Ordering::Relaxed);
+}
+
+fn get(cell: &AtomicU64) -> f64 {
+    f64::from_bits(cell.load(Ordering::Relaxed))
+}
+
+/// As [`moments`], and with `grouping` the learner's levels measured in groups of their count.
+#[must_use]
+pub fn moments_grouped(
+    scene: Scene,
+    variant: Variant,
+    settings: &RenderSettings,
+    grouping: Option<Grouping<'_>>,
+) -> Moments {
     let (w, h) = (settings.width as usize, settings.height as usize);
     let squares: Vec<[AtomicU64; 3]> = (0..w * h).map(|_| Default::default()).collect();
+    // Per pixel: the open group's sums and sample count, and the sums of its groups' levels
+    // and of their squares.
+    let cells = |on: bool| -> Vec<[AtomicU64; 10]> {
+        (0..if on { w * h } else { 0 })
+            .map(|_| Default::default())
+            .collect()
+    };
+    let groups = cells(grouping.is_some());
     let sample = sampler(scene, variant, settings);
     let rendered = render(settings, |u, v, s| {
         let c = sample.color(u, v, &mut s.rng);
         // The pixel is the one (u, v) fall in; its samples are all drawn on one thread.
         let i = ((u * w as f64) as usize).min(w - 1);
         let j = ((v * h as f64) as usize).min(h - 1);
+        let here = (h - 1 - j) * w + i;
         if c.is_finite() {
-            let cell = &squares[(h - 1 - j) * w + i];
+            let cell = &squares[here];
             for (k, x) in [c.x, c.y, c.z].into_iter().enumerate() {
-                let _ = cell[k].fetch_update(Ordering::Relaxed, Ordering::Relaxed, |b| {
-                    Some((f64::from_bits(b) + x * x).to_bits())
-                });
+                add(&cell[k], x * x);
+            }
+        }
+        if let Some(g) = grouping {
+            let cell = &groups[here];
+            let c = if c.is_finite() { c } else { Color::default() };
+            for (k, x) in [c.x, c.y, c.z].into_iter().enumerate() {
+                add(&cell[k], x);
+            }
+            add(&cell[3], 1.0);
+            if get(&cell[3]) == f64::from(g.samples) {
+                let n = f64::from(g.samples);
+                for k in 0..3 {
+                    let level = (g.level)(get(&cell[k]) / n);
+                    add(&cell[4 + k], level);
+                    add(&cell[7 + k], level * level);
+                    cell[k].store(0, Ordering::Relaxed);
+                }
+                cell[3].store(0, Ordering::Relaxed);
             }
         }
         count(s);
@@ -130,6 +204,32 @@ pub fn moments(scene: Scene, variant: Variant, settings: &RenderSettings) -> Mom
         variance,
         raw_variance: raw,
         samples: settings.sampling.samples(),
+        grouped: grouping.map(|g| {
+            let k = settings.sampling.samples() / g.samples.max(1);
+            let kf = f64::from(k.max(1));
+            let mean: Vec<[f64; 3]> = groups
+                .iter()
+                .map(|c| [4, 5, 6].map(|i| get(&c[i]) / kf))
+                .collect();
+            let variance = groups
+                .iter()
+                .zip(&mean)
+                .map(|(c, m)| {
+                    [0, 1, 2].map(|i| {
+                        if k < 2 {
+                            return 0.0;
+                        }
+                        ((get(&c[7 + i]) - kf * m[i] * m[i]) / (kf - 1.0)).max(0.0)
+                    })
+                })
+                .collect();
+            Grouped {
+                samples: g.samples,
+                groups: k,
+                mean,
+                variance,
+            }
+        }),
     }
 }
 

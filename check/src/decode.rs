@@ -23,8 +23,11 @@ pub struct Picture {
     pub height: u32,
     /// The largest level: 255 for the book's files.
     pub maxval: u32,
-    /// Three levels a pixel, top row first, left to right.
+    /// Three levels a pixel, top row first, left to right, at most `maxval`.
     pub levels: Vec<u16>,
+    /// How many values of a text file were maxval + 1 (the wrapping mistake written as text,
+    /// int(256*c) giving 256), read as maxval, as a forgiving viewer shows them.
+    pub past_maxval: u64,
 }
 
 impl Picture {
@@ -71,11 +74,51 @@ fn one_line(what: &str, e: &image::ImageError) -> String {
 }
 
 fn decode_pnm(bytes: &[u8]) -> Result<Picture, String> {
-    let mut cursor = Cursor::new(bytes);
-    let decoder = PnmDecoder::new(&mut cursor).map_err(|e| one_line("bad PPM header", &e))?;
+    let decoder =
+        PnmDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad PPM header", &e))?;
     let (width, height) = decoder.dimensions();
     check_size(width, height)?;
     let maxval = decoder.header().maximal_sample();
+    if matches!(bytes[1], b'2' | b'3') {
+        // Text: its numbers are read as written, whatever the header's maxval says, so that
+        // int(256*c) written as 256 is seen (the decoder would refuse it).
+        let (cursor, _) = decoder.into_inner();
+        let mut raw = format!("P{} {width} {height} 65535\n", char::from(bytes[1])).into_bytes();
+        raw.extend_from_slice(&bytes[cursor.position() as usize..]);
+        let (levels, _) = read_pnm(&raw, width, height)?;
+        return past_maxval(width, height, maxval, levels);
+    }
+    let (values, color) = read_pnm(bytes, width, height)?;
+    // The decoder scales every maxval to 8 or 16 bits; undo it to judge the file's own levels.
+    let full = if color.bytes_per_pixel() / color.channel_count() == 2 {
+        65535.0
+    } else {
+        255.0
+    };
+    let m = f64::from(maxval);
+    let levels = values
+        .iter()
+        .map(|&v| {
+            if m == full {
+                v
+            } else {
+                (f64::from(v) * m / full).round() as u16
+            }
+        })
+        .collect();
+    Ok(Picture {
+        width,
+        height,
+        maxval,
+        levels,
+        past_maxval: 0,
+    })
+}
+
+/// The levels of a PNM file's bytes and its layout, refusing a header that lies about its size.
+fn read_pnm(bytes: &[u8], width: u32, height: u32) -> Result<(Vec<u16>, ColorType), String> {
+    let mut cursor = Cursor::new(bytes);
+    let decoder = PnmDecoder::new(&mut cursor).map_err(|e| one_line("bad PPM header", &e))?;
     let binary = matches!(bytes[1], b'4' | b'5' | b'6' | b'7');
     let color = decoder.color_type();
     let mut buf = vec![0u8; decoder.total_bytes() as usize];
@@ -95,29 +138,34 @@ fn decode_pnm(bytes: &[u8]) -> Result<Picture, String> {
             "the file holds more data than its {width}x{height} header says"
         ));
     }
-    let values = widen(&buf, color)?;
-    // The decoder scales every maxval to 8 or 16 bits; undo it to judge the file's own levels.
-    let full = if color.bytes_per_pixel() / color.channel_count() == 2 {
-        65535.0
-    } else {
-        255.0
-    };
-    let m = f64::from(maxval);
-    let levels = values
-        .iter()
-        .map(|&v| {
-            if f64::from(maxval) == full {
-                v
-            } else {
-                (f64::from(v) * m / full).round() as u16
-            }
-        })
-        .collect();
+    Ok((widen(&buf, color)?, color))
+}
+
+/// A text file's levels against its maxval: one past it is the wrapping mistake written as
+/// text (int(256*c) gives 256), read as maxval and counted; further past it, the file is refused.
+fn past_maxval(
+    width: u32,
+    height: u32,
+    maxval: u32,
+    mut levels: Vec<u16>,
+) -> Result<Picture, String> {
+    let top = levels.iter().copied().max().map_or(0, u32::from);
+    if top > maxval + 1 {
+        return Err(format!(
+            "a value of {top} is past the header's maxval {maxval}"
+        ));
+    }
+    let mut over = 0;
+    for v in levels.iter_mut().filter(|v| u32::from(**v) > maxval) {
+        *v -= 1;
+        over += 1;
+    }
     Ok(Picture {
         width,
         height,
         maxval,
         levels,
+        past_maxval: over,
     })
 }
 
@@ -143,6 +191,7 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
         height,
         maxval: if sixteen { 65535 } else { 255 },
         levels: widen(&buf, color)?,
+        past_maxval: 0,
     })
 }
 
@@ -216,6 +265,19 @@ mod tests {
         }
         let p = decode(&f).unwrap();
         assert_eq!((p.maxval, p.levels.clone()), (1000, vec![0, 999, 1000]));
+    }
+
+    #[test]
+    fn text_one_past_maxval_is_read_as_maxval_and_counted() {
+        // int(256*c) written as text: 256 for a full channel.
+        let p = decode(b"P3\n2 1\n255\n0 128 256  256 255 3\n").unwrap();
+        assert_eq!(p.levels, vec![0, 128, 255, 255, 255, 3]);
+        assert_eq!(p.past_maxval, 2);
+        let p = decode(b"P3\n1 1\n100\n101 100 0\n").unwrap();
+        assert_eq!((p.levels.clone(), p.past_maxval), (vec![100, 100, 0], 1));
+        // Further past it is no mistake the check knows: the file is wrong.
+        let e = decode(b"P3\n1 1\n255\n257 0 0\n").unwrap_err();
+        assert!(e.contains("257") && e.contains("maxval 255"), "{e}");
     }
 
     #[test]

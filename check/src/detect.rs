@@ -79,11 +79,17 @@ pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
                     d = d.min(sum);
                 }
             }
-            for power in [0.5, 2.0] {
-                let e = Encoding {
-                    power: enc.power * power,
+            // Gamma applied twice or not at all, and (in an 8-bit file) full channels wrapped.
+            let mut changed: Vec<Encoding> = [0.5, 2.0]
+                .map(|p| Encoding {
+                    power: enc.power * p,
                     ..enc
-                };
+                })
+                .to_vec();
+            if picture.maxval == 255 {
+                changed.push(Encoding { wrap: true, ..enc });
+            }
+            for e in changed {
                 let sum: f64 = m
                     .mean
                     .iter()

@@ -29,6 +29,48 @@ const TRIED: usize = 3;
 /// Checks `picture`: against the scene asked for, or the nearest one that matches.
 #[must_use]
 pub fn check(picture: &Picture, request: &Request) -> Outcome {
+    let mut outcome = check_levels(picture, request);
+    if picture.past_maxval > 0 {
+        past_maxval(&mut outcome, picture);
+    }
+    outcome
+}
+
+/// A text file with values past its maxval differs whatever its levels show: the wrapping
+/// mistake comes first, and what the levels say (read as maxval) follows it.
+fn past_maxval(outcome: &mut Outcome, picture: &Picture) {
+    let m = picture.maxval;
+    let levels_say = if outcome.matches {
+        format!("read as {m}, it matches otherwise: {}", outcome.book.figure)
+    } else {
+        format!("read as {m}: {}", outcome.book.figure)
+    };
+    let explained = outcome.matches || outcome.fully_explained();
+    outcome.notes.insert(0, levels_say);
+    outcome.book.figure = format!(
+        "{} values are {}, past the file's maxval {m}",
+        picture.past_maxval,
+        m + 1
+    );
+    outcome.matches = false;
+    outcome.explained.retain(|r| r.mistake.name != "wrap");
+    let judgement = run::Ranked {
+        mistake: mistake::wrap_as_text(m),
+        judgement: judge::Judgement {
+            pass: explained,
+            score: 0.0,
+            figure: outcome.book.figure.clone(),
+            worst: outcome.book.worst,
+        },
+    };
+    outcome.explained.insert(0, judgement);
+    if explained {
+        outcome.nearest.clear();
+    }
+}
+
+/// Checks `picture`'s levels, as [`check`] does, leaving aside values past its maxval.
+fn check_levels(picture: &Picture, request: &Request) -> Outcome {
     let near = detect::nearest(picture);
     let best = near[0];
     let looks_like = |s: Scene| match (s, s.scene_name()) {

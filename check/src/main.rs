@@ -7,6 +7,7 @@
 use check::scene::Scene;
 use check::{Request, decode, report};
 use clap::Parser;
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -88,9 +89,18 @@ fn run(args: &Args) -> Result<bool, String> {
     if let Some(d) = &args.diff {
         check::diff::write(d, &picture, &outcome.expected)?;
     }
-    println!("{}", report::verdict(&name, &outcome));
+    let mut text = report::verdict(&name, &outcome);
     for line in report::explanations(&outcome) {
-        println!("{line}");
+        text.push('\n');
+        text.push_str(&line);
     }
-    Ok(outcome.matches)
+    text.push('\n');
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        // Piped into `head -1`: the reader took what they wanted; the status still tells.
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write the verdict: {e}"))
+        }
+        _ => Ok(outcome.matches),
+    }
 }

@@ -91,7 +91,7 @@ pub const NAMES: [(&str, &str); 19] = [
     ),
     (
         "wrap",
-        "int(256*c) without a clamp: full channels wrap to black, chapter 1",
+        "int(256*c) without a clamp: full channels wrap to black (as text, 256 past maxval 255), chapter 1",
     ),
     (
         "wrong-aspect",
@@ -254,6 +254,20 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
         });
     }
     out
+}
+
+/// The wrapping mistake as a text file shows it: int(256*c) writes `maxval` + 1 for a full
+/// channel, which a binary file would wrap to 0.
+#[must_use]
+pub fn wrap_as_text(maxval: u32) -> Mistake {
+    Mistake {
+        name: "wrap",
+        text: format!(
+            "full channels are written as {}, past the file's maxval {maxval}: int(256*c) is not clamped (as bytes they would wrap to black); use int(255.99*c), clamped (chapter 1)",
+            maxval + 1
+        ),
+        change: Change::Wrap,
+    }
 }
 
 /// The sample-count hypothesis for a picture as noisy as `estimate` samples per pixel, where

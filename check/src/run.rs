@@ -2,7 +2,7 @@
 
 use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
-use crate::expect::{Encoding, Expected, expected, expected_in};
+use crate::expect::{Encoding, Expected, expected, expected_in, expected_measured};
 use crate::judge::{Judgement, judge_exact, judge_noisy};
 use crate::mistake::{self, Change, Mistake};
 use crate::noise;
@@ -90,6 +90,8 @@ struct Renders<'a> {
     picture: &'a Picture,
     scene: Scene,
     ours: u32,
+    /// The learner's samples per pixel and the book's encoding, for the measured levels.
+    learner: (u32, Encoding),
     cache: HashMap<(Variant, u32), Moments>,
     bar: Bar,
 }
@@ -102,10 +104,18 @@ impl Renders<'_> {
             self.picture.height,
             self.ours,
         );
+        let (n, encoding) = self.learner;
         let bar = &self.bar;
         self.cache.entry((variant, ours)).or_insert_with(|| {
             let s = chapters::settings(scene, w, h, ours, SEED);
-            let m = chapters::moments(scene, variant, &s);
+            let level = |c: f64| encoding.level(c);
+            // Sampled, with at least one whole group of the learner's count in ours.
+            let grouping =
+                (scene.book_samples().is_some() && n <= ours).then_some(chapters::Grouping {
+                    samples: n,
+                    level: &level,
+                });
+            let m = chapters::moments_grouped(scene, variant, &s, grouping);
             bar.inc(1);
             m
         })
@@ -152,8 +162,8 @@ fn expected_under(
     let book =
         |r: &mut Renders<'_>, enc: Encoding, n: u32| expected(r.get(Variant::default()), enc, n);
     match change {
-        Change::Book => book(renders, encoding, samples),
-        Change::Render(v) => expected(renders.get(v), encoding, samples),
+        Change::Book => expected_measured(renders.get(Variant::default()), encoding, samples),
+        Change::Render(v) => expected_measured(renders.get(v), encoding, samples),
         Change::NoGamma => book(
             renders,
             Encoding {
@@ -250,16 +260,17 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
                 .iter()
                 .filter(|m| matches!(m.change, Change::Render(_)))
                 .count();
+    let encoding = book_encoding(scene, picture.maxval);
+    let samples = stated.unwrap_or(1);
     let mut renders = Renders {
         picture,
         scene,
         ours,
+        learner: (samples, encoding),
         cache: HashMap::new(),
         bar: progress(request, distinct_renders as u64),
     };
-    let encoding = book_encoding(scene, picture.maxval);
-    let samples = stated.unwrap_or(1);
-    let book_expected = expected(renders.get(Variant::default()), encoding, samples);
+    let book_expected = expected_measured(renders.get(Variant::default()), encoding, samples);
     let book = judge(picture, scene, &book_expected);
     let estimate =
         stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
@@ -328,7 +339,15 @@ impl Begun<'_> {
         let samples = stated.unwrap_or(1);
         let mut all = candidates;
         if let (true, Some(e), Some(s)) = (disagrees, outcome.estimate, stated) {
-            all.push(mistake::samples(e, s));
+            // The noise's estimate can be a tenth or two off (10 spp is often "about 9"): its
+            // neighbours are tried too, each made from the book's render at no cost.
+            let mut counts: Vec<u32> = [0.8, 0.9, 1.0, 1.12, 1.25]
+                .map(|f| noise::round_nicely(f64::from(e) * f))
+                .into_iter()
+                .filter(|&n| n != s)
+                .collect();
+            counts.dedup();
+            all.extend(counts.into_iter().map(|n| mistake::samples(n, s)));
         }
         let full = renders.ours;
         let exact = scene.book_samples().is_none();
@@ -418,13 +437,17 @@ impl Begun<'_> {
             outcome.explained = dedup(mostly);
             rest = others;
         }
-        // The noise of a picture with another mistake says little about its sample count.
-        if let Some(best) = outcome.explained.first()
-            && !matches!(best.mistake.change, Change::Samples(_))
-        {
-            outcome
-                .notes
-                .retain(|n| !n.starts_with("your image is as noisy"));
+        // The noise of a picture with another mistake says little about its sample count; one
+        // with only fewer samples is said to be as noisy as the count that fits it best.
+        let noisy = |n: &String| n.starts_with("your image is as noisy");
+        match outcome.explained.first().map(|r| r.mistake.change) {
+            Some(Change::Samples(n)) => {
+                for note in outcome.notes.iter_mut().filter(|n| noisy(n)) {
+                    *note = format!("your image is as noisy as about {n} spp");
+                }
+            }
+            Some(_) => outcome.notes.retain(|n| !noisy(n)),
+            None => {}
         }
         if !outcome.fully_explained() {
             // The nearest ones that at least halve the book's distance.

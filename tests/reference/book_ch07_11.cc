@@ -232,7 +232,7 @@ static void write_image(const std::vector<V> &p, int nx, int ny, bool gamma) {
 #ifdef LEARNER_DOUBLE_GAMMA
                 v = std::sqrt(v);
 #endif
-#ifdef LEARNER_WRAP
+#if defined(LEARNER_WRAP) || defined(LEARNER_WRAP_TEXT)
                 out[k] = int(256 * v);
 #else
                 out[k] = int(255.99f * v);

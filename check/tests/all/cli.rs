@@ -124,3 +124,22 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     let out = run(dir.path(), &["missing.ppm"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn a_reader_who_closes_the_pipe_early_gets_the_status_not_a_panic() {
+    // As `check my.ppm | head -1` does once it has the verdict.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = book_image("9", 80, 40, 100, 2, &["LEARNER_MIRRORED"]);
+    std::fs::write(dir.path().join("bad.ppm"), bad).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_check"))
+        .current_dir(dir.path())
+        .args(["bad.ppm", "--chapter", "9"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", text(&out.stderr));
+}

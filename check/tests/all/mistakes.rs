@@ -22,7 +22,7 @@ type Case = (&'static str, Scene, (u32, u32), bool, &'static str);
 #[test]
 fn the_c_plus_plus_programs_mistakes_are_named() {
     // (switch, scene, size, whether --chapter is given, the name the check must give first)
-    let cases: [Case; 10] = [
+    let cases: [Case; 12] = [
         ("LEARNER_ACNE", Scene::Ch07, (100, 50), true, "acne"),
         ("LEARNER_NO_GAMMA", Scene::Ch07, (100, 50), true, "no-gamma"),
         (
@@ -69,6 +69,10 @@ fn the_c_plus_plus_programs_mistakes_are_named() {
             "channel-order",
         ),
         ("LEARNER_WRAP", Scene::Ch07, (100, 50), true, "wrap"),
+        // Without --chapter too: the scene is found through the wrapped sky.
+        ("LEARNER_WRAP", Scene::Ch07, (200, 100), false, "wrap"),
+        // Written as text, a full channel is 256, past maxval 255.
+        ("LEARNER_WRAP_TEXT", Scene::Ch09, (100, 50), false, "wrap"),
     ];
     for (n, (define, scene, (w, h), given, name)) in cases.into_iter().enumerate() {
         let file = book_image(program_scene(scene), w, h, 100, 70 + n as u64, &[define]);
@@ -84,13 +88,20 @@ fn a_camera_that_keeps_the_books_aspect_is_named() {
 
 #[test]
 fn fewer_samples_are_named_not_called_wrong() {
-    let file = book_image("9", 100, 50, 10, 9, &[]);
-    let o = check(&file, None, None);
-    assert_eq!(first_mistake(&o), Some("fewer-samples"), "{}", account(&o));
-    let verdict = check::report::verdict("f", &o);
-    assert!(verdict.contains("as noisy as about"), "{verdict}");
-    // Told the count, the check finds nothing wrong.
-    assert!(check(&file, Some(Scene::Ch09), Some(10)).matches);
+    // The second is estimated as about 9 spp, and fits only at another count near it.
+    for ((w, h), seed) in [((100, 50), 9), ((200, 100), 2000)] {
+        let file = book_image("9", w, h, 10, seed, &[]);
+        let o = check(&file, None, None);
+        assert_eq!(first_mistake(&o), Some("fewer-samples"), "{}", account(&o));
+        let verdict = check::report::verdict("f", &o);
+        assert!(verdict.contains("as noisy as about"), "{verdict}");
+        // Told the count, the check finds nothing wrong. (Not asked of the second: at 10 spp
+        // chapter 9's glass gives false alarms in about a quarter of pictures, this one among
+        // them; see the lab notes.)
+        if w == 100 {
+            assert!(check(&file, Some(Scene::Ch09), Some(10)).matches);
+        }
+    }
 }
 
 #[test]
