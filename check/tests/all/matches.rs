@@ -62,3 +62,39 @@ fn chapters_6_to_12_match_at_another_size_and_sample_count() {
         assert!(o.matches, "{scene:?}: {}", account(&o));
     }
 }
+
+#[test]
+fn glass_at_a_few_samples_matches_by_measured_levels_where_a_normal_model_fails() {
+    // At 10 spp a glass pixel's mean colour is far from normal (rare bright paths through the
+    // rim): the normal model's expected level is off by a tenth of its spread, and a 16x16 block
+    // adds that up to a false alarm. The levels measured in groups of 10 of our samples hold.
+    use check::chapters::{self, Grouping, Variant};
+    use check::expect::{expected, expected_measured};
+    use check::judge::judge_noisy;
+    use check::run::{SEED, book_encoding};
+    let (scene, n) = (Scene::Ch11, 10);
+    let encoding = book_encoding(scene, 255);
+    let level = |c: f64| encoding.level(c);
+    let grouping = Grouping {
+        samples: n,
+        level: &level,
+    };
+    let settings = chapters::settings(scene, 200, 100, check::run::FEWEST_SAMPLES, SEED);
+    let m = chapters::moments_grouped(scene, Variant::default(), &settings, Some(grouping));
+    let (modelled, measured) = (
+        expected(&m, encoding, n),
+        expected_measured(&m, encoding, n),
+    );
+    let (mut model_alarms, mut alarms) = (0, 0);
+    for seed in 3000..3012 {
+        let file = book_image("11", 200, 100, n, seed, &[]);
+        let picture = check::decode(&file).unwrap();
+        model_alarms += u32::from(!judge_noisy(&picture, &modelled).pass);
+        alarms += u32::from(!judge_noisy(&picture, &measured).pass);
+    }
+    assert!(
+        model_alarms >= 2,
+        "the normal model's false alarms: {model_alarms} of 12"
+    );
+    assert_eq!(alarms, 0, "false alarms with measured levels");
+}
