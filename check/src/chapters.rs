@@ -88,8 +88,6 @@ pub struct Grouped {
     pub groups: u32,
     /// Each pixel's mean level over its groups.
     pub mean: Vec<[f64; 3]>,
-    /// The variance of one group's level about that mean (0 with fewer than two groups).
-    pub variance: Vec<[f64; 3]>,
 }
 
 /// The book's settings for rendering `scene` at `width` × `height` with `samples` samples per
@@ -130,9 +128,8 @@ pub fn moments_grouped(
 ) -> Moments {
     let (w, h) = (settings.width as usize, settings.height as usize);
     let squares: Vec<[AtomicU64; 3]> = (0..w * h).map(|_| Default::default()).collect();
-    // Per pixel: the open group's sums and sample count, and the sums of its groups' levels
-    // and of their squares.
-    let cells = |on: bool| -> Vec<[AtomicU64; 10]> {
+    // Per pixel: the open group's sums and sample count, and the sums of its groups' levels.
+    let cells = |on: bool| -> Vec<[AtomicU64; 7]> {
         (0..if on { w * h } else { 0 })
             .map(|_| Default::default())
             .collect()
@@ -161,9 +158,7 @@ pub fn moments_grouped(
             if get(&cell[3]) == f64::from(g.samples) {
                 let n = f64::from(g.samples);
                 for k in 0..3 {
-                    let level = (g.level)(get(&cell[k]) / n);
-                    add(&cell[4 + k], level);
-                    add(&cell[7 + k], level * level);
+                    add(&cell[4 + k], (g.level)(get(&cell[k]) / n));
                     cell[k].store(0, Ordering::Relaxed);
                 }
                 cell[3].store(0, Ordering::Relaxed);
@@ -206,28 +201,13 @@ pub fn moments_grouped(
         samples: settings.sampling.samples(),
         grouped: grouping.map(|g| {
             let k = settings.sampling.samples() / g.samples.max(1);
-            let kf = f64::from(k.max(1));
-            let mean: Vec<[f64; 3]> = groups
-                .iter()
-                .map(|c| [4, 5, 6].map(|i| get(&c[i]) / kf))
-                .collect();
-            let variance = groups
-                .iter()
-                .zip(&mean)
-                .map(|(c, m)| {
-                    [0, 1, 2].map(|i| {
-                        if k < 2 {
-                            return 0.0;
-                        }
-                        ((get(&c[7 + i]) - kf * m[i] * m[i]) / (kf - 1.0)).max(0.0)
-                    })
-                })
-                .collect();
             Grouped {
                 samples: g.samples,
                 groups: k,
-                mean,
-                variance,
+                mean: groups
+                    .iter()
+                    .map(|c| [4, 5, 6].map(|i| get(&c[i]) / f64::from(k.max(1))))
+                    .collect(),
             }
         }),
     }

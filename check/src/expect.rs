@@ -92,11 +92,11 @@ pub fn expected(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
     distribution(m, encoding, samples, true)
 }
 
-/// As [`expected`], with the levels measured where `m` has them in groups of `samples` (made
-/// with `encoding`'s levels, as the check's renders of the book's encoding are): the mean,
-/// exact in expectation whatever the distribution of the samples, and each variance at least
-/// the one measured (the model's, from a normal mean colour, can be short of it where rare
-/// paths give a pixel a long tail).
+/// As [`expected`], with the mean levels measured where `m` has them in groups of `samples`
+/// (made with `encoding`'s levels, as the check's renders of the book's encoding are): exact in
+/// expectation whatever the distribution of the samples. The variances stay the model's (the
+/// measured ones, of a few groups a pixel, only made them noisier: raising each to at least its
+/// measured value lowered the power and removed no false alarm).
 #[must_use]
 pub fn expected_measured(m: &Moments, encoding: Encoding, samples: u32) -> Expected {
     let mut e = expected(m, encoding, samples);
@@ -106,12 +106,6 @@ pub fn expected_measured(m: &Moments, encoding: Encoding, samples: u32) -> Expec
         .filter(|g| g.samples == samples && g.groups > 0)
     {
         e.mean = g.mean.iter().flatten().copied().collect();
-        // The learner's level, less our mean of `groups` of them.
-        let both = 1.0 + 1.0 / f64::from(g.groups);
-        for (i, v) in g.variance.iter().flatten().enumerate() {
-            e.variance[i] = e.variance[i].max(v * both);
-            e.pixel_variance[i] = e.pixel_variance[i].max(v * both);
-        }
     }
     e
 }

@@ -17,12 +17,15 @@ pub const SEED: u64 = 0x00c0_ffee;
 /// The fewest samples per pixel the check renders its expected pictures with.
 pub const FEWEST_SAMPLES: u32 = 64;
 /// The most: beyond this our noise is a small part of the comparison's.
-pub const MOST_SAMPLES: u32 = 128;
+pub const MOST_SAMPLES: u32 = 256;
 /// Samples per pixel of the first look at each rendered mistake; the best few are then
 /// rendered again at the full count.
 pub const FIRST_LOOK: u32 = 16;
 /// How many rendered mistakes get the second, full look, at most.
 pub const SECOND_LOOK: usize = 3;
+/// The most samples a pixel of a second look: it ranks a mistake against the others, and the
+/// doubled count of the book's render (see `ours_for`) is for the book's verdict.
+pub const SECOND_LOOK_MOST: u32 = 128;
 /// A rendered mistake gets the second look if its first look's distance is at most this many
 /// times the best one's: further off, it is so far behind that the full count cannot bring it
 /// level (a first look's distance over thousands of blocks varies by a few per cent).
@@ -92,21 +95,24 @@ struct Renders<'a> {
     ours: u32,
     /// The learner's samples per pixel and the book's encoding, for the measured levels.
     learner: (u32, Encoding),
-    cache: HashMap<(Variant, u32), Moments>,
+    cache: HashMap<(Variant, u32, u32), Moments>,
     bar: Bar,
 }
 
 impl Renders<'_> {
+    /// The render of `variant` at our current count, its levels measured at the learner's.
     fn get(&mut self, variant: Variant) -> &Moments {
-        let (scene, w, h, ours) = (
-            self.scene,
-            self.picture.width,
-            self.picture.height,
-            self.ours,
-        );
-        let (n, encoding) = self.learner;
+        let (ours, n) = (self.ours, self.learner.0);
+        self.get_at(variant, ours, n)
+    }
+
+    /// The render of `variant` with `ours` samples a pixel, its levels measured in groups of
+    /// `n` where it has at least one.
+    fn get_at(&mut self, variant: Variant, ours: u32, n: u32) -> &Moments {
+        let (scene, w, h) = (self.scene, self.picture.width, self.picture.height);
+        let encoding = self.learner.1;
         let bar = &self.bar;
-        self.cache.entry((variant, ours)).or_insert_with(|| {
+        self.cache.entry((variant, ours, n)).or_insert_with(|| {
             let s = chapters::settings(scene, w, h, ours, SEED);
             let level = |c: f64| encoding.level(c);
             // Sampled, with at least one whole group of the learner's count in ours.
@@ -120,6 +126,15 @@ impl Renders<'_> {
             m
         })
     }
+}
+
+/// Our samples a pixel for a learner who took `n`: twice theirs, within our bounds. A rare
+/// bright path among ours (a firefly through glass) then moves our expected mean half as far,
+/// and it is one picture every learner's is judged against (measured: at 100 spp a 4x4 block
+/// of chapter 9 was off by 2.9 of its standard deviations over 40 pictures, 1.8 with twice the
+/// samples).
+fn ours_for(n: u32) -> u32 {
+    n.saturating_mul(2).clamp(FEWEST_SAMPLES, MOST_SAMPLES)
 }
 
 fn progress(request: &Request, renders: u64) -> Bar {
@@ -188,7 +203,12 @@ fn expected_under(
             },
             samples,
         ),
-        Change::Samples(n) => book(renders, encoding, n),
+        // Measured at that count too: a normal model misjudges glass at a few samples.
+        Change::Samples(n) => expected_measured(
+            renders.get_at(Variant::default(), ours_for(n), n),
+            encoding,
+            n,
+        ),
         Change::UpsideDown => flip(book_expected, true),
         Change::Mirrored => flip(book_expected, false),
         Change::Channels(order) => {
@@ -250,11 +270,12 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
 #[must_use]
 pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun<'a> {
     let stated = request.samples.or(scene.book_samples());
-    let ours = stated.map_or(1, |n| n.clamp(FEWEST_SAMPLES, MOST_SAMPLES));
+    let ours = stated.map_or(1, ours_for);
     let candidates = mistake::candidates(scene, picture.width, picture.height, picture.maxval);
-    // The bar counts the book's render and, at most, every rendered mistake's two looks; a
-    // check that needs fewer ends early.
-    let distinct_renders = 1
+    // The bar counts the book's render, the two sample counts tried when the noise says
+    // another, and at most every rendered mistake's two looks; a check that needs fewer ends
+    // early.
+    let distinct_renders = 3
         + (SECOND_LOOK + 1)
             * candidates
                 .iter()
@@ -340,14 +361,23 @@ impl Begun<'_> {
         let mut all = candidates;
         if let (true, Some(e), Some(s)) = (disagrees, outcome.estimate, stated) {
             // The noise's estimate can be a tenth or two off (10 spp is often "about 9"): its
-            // neighbours are tried too, each made from the book's render at no cost.
+            // neighbours are tried too, first by the model from the book's render (free), and
+            // the best two judged in levels measured at their count (a render each).
             let mut counts: Vec<u32> = [0.8, 0.9, 1.0, 1.12, 1.25]
                 .map(|f| noise::round_nicely(f64::from(e) * f))
                 .into_iter()
                 .filter(|&n| n != s)
                 .collect();
             counts.dedup();
-            all.extend(counts.into_iter().map(|n| mistake::samples(n, s)));
+            let mut scored: Vec<(f64, u32)> = counts
+                .into_iter()
+                .map(|n| {
+                    let e = expected(renders.get(Variant::default()), encoding, n);
+                    (fit(picture, &e, &outcome.expected), n)
+                })
+                .collect();
+            scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+            all.extend(scored.iter().take(2).map(|&(_, n)| mistake::samples(n, s)));
         }
         let full = renders.ours;
         let exact = scene.book_samples().is_none();
@@ -413,7 +443,7 @@ impl Begun<'_> {
                 })
                 .collect();
             first.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
-            renders.ours = full;
+            renders.ours = full.min(SECOND_LOOK_MOST);
             let best = first.first().map_or(0.0, |r| r.judgement.score);
             for r in first.iter_mut().take(SECOND_LOOK) {
                 if r.judgement.score <= NEAR * best {

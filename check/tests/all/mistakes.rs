@@ -95,12 +95,8 @@ fn fewer_samples_are_named_not_called_wrong() {
         assert_eq!(first_mistake(&o), Some("fewer-samples"), "{}", account(&o));
         let verdict = check::report::verdict("f", &o);
         assert!(verdict.contains("as noisy as about"), "{verdict}");
-        // Told the count, the check finds nothing wrong. (Not asked of the second: at 10 spp
-        // chapter 9's glass gives false alarms in about a quarter of pictures, this one among
-        // them; see the lab notes.)
-        if w == 100 {
-            assert!(check(&file, Some(Scene::Ch09), Some(10)).matches);
-        }
+        // Told the count, the check finds nothing wrong.
+        assert!(check(&file, Some(Scene::Ch09), Some(10)).matches);
     }
 }
 
