@@ -445,8 +445,15 @@ impl Begun<'_> {
             first.sort_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
             renders.ours = full.min(SECOND_LOOK_MOST);
             let best = first.first().map_or(0.0, |r| r.judgement.score);
+            // A sample count that matches outright leaves a second look only to a mistake whose
+            // first look fits better still.
+            let counted = ranked
+                .iter()
+                .filter(|r| r.judgement.pass && matches!(r.mistake.change, Change::Samples(_)))
+                .map(|r| r.judgement.score)
+                .fold(f64::INFINITY, f64::min);
             for r in first.iter_mut().take(SECOND_LOOK) {
-                if r.judgement.score <= NEAR * best {
+                if r.judgement.score <= NEAR * best && r.judgement.score < counted {
                     r.judgement = rank(&mut renders, &r.mistake);
                 }
             }
