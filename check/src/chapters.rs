@@ -129,12 +129,8 @@ pub fn moments_grouped(
     let (w, h) = (settings.width as usize, settings.height as usize);
     let squares: Vec<[AtomicU64; 3]> = (0..w * h).map(|_| Default::default()).collect();
     // Per pixel: the open group's sums and sample count, and the sums of its groups' levels.
-    let cells = |on: bool| -> Vec<[AtomicU64; 7]> {
-        (0..if on { w * h } else { 0 })
-            .map(|_| Default::default())
-            .collect()
-    };
-    let groups = cells(grouping.is_some());
+    let cells = if grouping.is_some() { w * h } else { 0 };
+    let groups: Vec<[AtomicU64; 7]> = (0..cells).map(|_| Default::default()).collect();
     let sample = sampler(scene, variant, settings);
     let rendered = render(settings, |u, v, s| {
         let c = sample.color(u, v, &mut s.rng);

@@ -93,8 +93,8 @@ struct Renders<'a> {
     picture: &'a Picture,
     scene: Scene,
     ours: u32,
-    /// The learner's samples per pixel and the book's encoding, for the measured levels.
-    learner: (u32, Encoding),
+    /// The learner's samples per pixel, for the measured levels.
+    learner: u32,
     cache: HashMap<(Variant, u32, u32), Moments>,
     bar: Bar,
 }
@@ -102,7 +102,7 @@ struct Renders<'a> {
 impl Renders<'_> {
     /// The render of `variant` at our current count, its levels measured at the learner's.
     fn get(&mut self, variant: Variant) -> &Moments {
-        let (ours, n) = (self.ours, self.learner.0);
+        let (ours, n) = (self.ours, self.learner);
         self.get_at(variant, ours, n)
     }
 
@@ -110,7 +110,7 @@ impl Renders<'_> {
     /// `n` where it has at least one.
     fn get_at(&mut self, variant: Variant, ours: u32, n: u32) -> &Moments {
         let (scene, w, h) = (self.scene, self.picture.width, self.picture.height);
-        let encoding = self.learner.1;
+        let encoding = book_encoding(scene, self.picture.maxval);
         let bar = &self.bar;
         self.cache.entry((variant, ours, n)).or_insert_with(|| {
             let s = chapters::settings(scene, w, h, ours, SEED);
@@ -287,7 +287,7 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
         picture,
         scene,
         ours,
-        learner: (samples, encoding),
+        learner: samples,
         cache: HashMap::new(),
         bar: progress(request, distinct_renders as u64),
     };
