@@ -86,18 +86,31 @@ impl Node {
     /// The slab test. A zero direction component gives ±∞ bounds, or NaN when the origin lies
     /// on a face's plane; a NaN bound is ignored, so that bound then does not cull, which errs
     /// on the side of testing the spheres inside.
+    ///
+    /// `FUSED` computes a face's t as one fused multiply-add, face·(1/d) − origin·(1/d), a step
+    /// shorter than (face − origin)·(1/d) on the chain from one node to the next. It rounds
+    /// differently, by far less than a box's pad, so no sphere's hit is lost; and a slab the ray
+    /// runs parallel to gives ∞ − ∞ = NaN, so it does not cull, where the other form does.
     #[inline(always)]
-    fn entries(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; WIDTH] {
+    fn entries<const FUSED: bool>(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; WIDTH] {
         let mut t0 = [t_min; WIDTH];
         let mut t1 = [t_max; WIDTH];
         for axis in 0..3 {
-            let (o, inv) = (ray.origin[axis], ray.inv_direction[axis]);
+            let (o, inv, oi) = (
+                ray.origin[axis],
+                ray.inv_direction[axis],
+                ray.scaled_origin[axis],
+            );
             // The near face first, by the direction's sign, picked by index, not by a branch.
             let negative = ray.negative[axis];
             let lo = &self.bounds[usize::from(negative)][axis];
             let hi = &self.bounds[usize::from(!negative)][axis];
             for k in 0..WIDTH {
-                let (near, far) = ((lo[k] - o) * inv, (hi[k] - o) * inv);
+                let (near, far) = if FUSED {
+                    (lo[k].mul_add(inv, -oi), hi[k].mul_add(inv, -oi))
+                } else {
+                    ((lo[k] - o) * inv, (hi[k] - o) * inv)
+                };
                 // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN: these
                 // comparisons are false for it, so it is dropped, and they compile to one
                 // maxpd/minpd each (f64::max's NaN rules cost several instructions).
@@ -216,12 +229,14 @@ impl<M> Bvh<M> {
         DEFERRED.with_borrow_mut(|stack| {
             stack.clear();
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the processor has just been seen to support AVX2.
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: the processor has just been seen to support AVX2 and FMA.
                 #[allow(unsafe_code)]
                 return unsafe { self.traverse_avx2(ray, &traversal, t_min, t_max, stack) };
             }
-            self.traverse(ray, &traversal, t_min, t_max, stack)
+            self.traverse::<false>(ray, &traversal, t_min, t_max, stack)
         })
     }
 }
@@ -233,15 +248,16 @@ thread_local! {
 }
 
 impl<M> Bvh<M> {
-    /// [`Bvh::traverse`] compiled for AVX2, which tests a node's four boxes in one instruction
-    /// per step instead of two.
+    /// [`Bvh::traverse`] compiled for AVX2 and FMA, which tests a node's four boxes in one
+    /// instruction per step instead of two, each face with a fused multiply-add.
     ///
     /// The program is built for every x86-64 processor, so the compiler may otherwise only use
-    /// 128-bit SSE2. Rust never fuses a multiply and an add unasked, and AVX2's sums, products,
-    /// square roots and comparisons are the same IEEE operations as SSE2's, so both compute the
-    /// same bits (the unit test `the_tree_finds_exactly_the_lists_hit` runs both against the list).
+    /// 128-bit SSE2 (where a fused multiply-add would be a slow library call). The boxes only
+    /// cull; the spheres' own tests, the same IEEE operations on both builds (Rust fuses nothing
+    /// unasked), decide the hit, so both return the list's (the unit test
+    /// `the_tree_finds_exactly_the_lists_hit` runs both against the list).
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     fn traverse_avx2(
         &self,
         ray: &Ray,
@@ -250,13 +266,13 @@ impl<M> Bvh<M> {
         t_max: f64,
         stack: &mut Vec<(f64, Child)>,
     ) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
-        self.traverse(ray, traversal, t_min, t_max, stack)
+        self.traverse::<true>(ray, traversal, t_min, t_max, stack)
     }
 
     /// The nearest hit in `(t_min, t_max)` and the sphere it is on, walking the tree with
     /// `stack` (empty) for the subtrees deferred, each with where the ray enters it.
     #[inline(always)]
-    fn traverse(
+    fn traverse<const FUSED: bool>(
         &self,
         ray: &Ray,
         traversal: &RayInverse,
@@ -288,7 +304,7 @@ impl<M> Bvh<M> {
                 }
             } else {
                 let node = &self.nodes[child.first as usize];
-                let t = node.entries(traversal, t_min, closest);
+                let t = node.entries::<FUSED>(traversal, t_min, closest);
                 let hit = (0..WIDTH).fold(0u32, |m, k| m | u32::from(t[k] < f64::INFINITY) << k);
                 // Most nodes let the ray into one or two children: handle those without a sort.
                 // (Bit tricks, not `count_ones`: x86-64's baseline has no popcount instruction.)
@@ -397,7 +413,7 @@ mod tests {
             );
             // `hit` runs the AVX2 build where the processor has it; the portable one must agree.
             let portable = bvh
-                .traverse(
+                .traverse::<false>(
                     &ray,
                     &RayInverse::new(&ray),
                     0.001,
@@ -438,7 +454,7 @@ mod tests {
     ) -> [Option<(u64, u32)>; 3] {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
         let portable = bvh
-            .traverse(
+            .traverse::<false>(
                 ray,
                 &RayInverse::new(ray),
                 0.001,
@@ -511,18 +527,26 @@ mod tests {
         assert_eq!((rec.t, *rec.material), (2.0, 0));
     }
 
-    /// Where `ray` enters `b` within `(t_min, t_max)`, by a node holding `b` alone.
-    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+    /// Where `ray` enters `b` within `(t_min, t_max)`, by a node holding `b` alone, computed
+    /// with separate rounding and (`FUSED`) with fused multiply-adds.
+    fn entry_by<const FUSED: bool>(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
         let mut node = Node::EMPTY;
         let (lo, hi) = b.corners();
         for axis in 0..3 {
             node.bounds[0][axis][0] = lo[axis];
             node.bounds[1][axis][0] = hi[axis];
         }
-        let t = node.entries(&RayInverse::new(ray), t_min, t_max);
+        let t = node.entries::<FUSED>(&RayInverse::new(ray), t_min, t_max);
         // The empty slots are missed by every ray.
         assert!(t[1..].iter().all(|&t| t == f64::INFINITY));
         (t[0] < f64::INFINITY).then_some(t[0])
+    }
+
+    /// Where `ray` enters `b`, the same both ways.
+    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+        let plain = entry_by::<false>(b, ray, t_min, t_max);
+        assert_eq!(plain, entry_by::<true>(b, ray, t_min, t_max), "{ray:?}");
+        plain
     }
 
     fn unit_box() -> Aabb {
@@ -550,7 +574,11 @@ mod tests {
         let away = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0));
         assert!(entry(b, &away, 0.0, f64::INFINITY).is_none());
         let beside = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
-        assert!(entry(b, &beside, 0.0, f64::INFINITY).is_none());
+        assert!(entry_by::<false>(b, &beside, 0.0, f64::INFINITY).is_none());
+        // Fused, a slab the ray runs parallel to gives 1.5·∞ − 1.5·∞ = NaN, which is dropped:
+        // it does not cull, the spheres inside are tested, and they decide (see the tests
+        // above): slower for such a ray, never wrong.
+        assert!(entry_by::<true>(b, &beside, 0.0, f64::INFINITY).is_some());
         let toward = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
         assert!(entry(b, &toward, 0.0, 3.9).is_none());
         assert!(entry(b, &toward, 0.0, 4.1).is_some());
