@@ -103,11 +103,16 @@ pub fn ppm_difference(a: &[u8], b: &[u8]) -> (u32, usize) {
 ///
 /// `cargo test` builds the binaries of only the package under test, so the chapters' and
 /// `merge` are built here, once per test process, sharing the test build's dependencies.
+///
+/// The build names this test's own target too (built already, so nothing to do): that turns on
+/// this package's dev-dependencies, so their features reach the shared dependencies as in the
+/// test build. Without it `once_cell` resolves differently (insta asks for its defaults), and a
+/// cold `cargo test` compiled tempfile, common and every chapter a second time.
 #[must_use]
 pub fn binary(name: &str) -> std::path::PathBuf {
     static PROFILE_DIR: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
     let dir = PROFILE_DIR.get_or_init(|| {
-        // target/<profile>/deps/<this test>
+        // target/<profile>/deps/<this test's name>-<hash>
         let exe = std::env::current_exe().expect("the test's own path");
         let profile_dir = exe.parent().and_then(std::path::Path::parent).unwrap();
         let profile = match profile_dir.file_name().and_then(|n| n.to_str()) {
@@ -118,9 +123,24 @@ pub fn binary(name: &str) -> std::path::PathBuf {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .parent()
             .unwrap();
-        let out = std::process::Command::new(cargo)
+        let own = exe
+            .file_stem()
+            .and_then(|n| n.to_str())
+            .and_then(|n| n.rsplit_once('-'))
+            .map(|(name, _)| name.to_owned())
+            .filter(|name| {
+                root.join("tests/tests")
+                    .join(format!("{name}.rs"))
+                    .is_file()
+            });
+        let mut build = std::process::Command::new(cargo);
+        build
             .current_dir(root)
-            .args(["build", "--quiet", "--profile", profile, "--bins"])
+            .args(["build", "--quiet", "--profile", profile, "--bins"]);
+        if let Some(own) = own {
+            build.args(["-p", "weekend-tests", "--test", &own]);
+        }
+        let out = build
             .args([
                 "-p",
                 "common",
