@@ -129,9 +129,8 @@ pub fn binary(name: &str) -> std::path::PathBuf {
             .and_then(|n| n.rsplit_once('-'))
             .map(|(name, _)| name.to_owned())
             .filter(|name| {
-                root.join("tests/tests")
-                    .join(format!("{name}.rs"))
-                    .is_file()
+                let tests = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+                tests.join(format!("{name}.rs")).is_file()
             });
         let mut build = std::process::Command::new(cargo);
         build
