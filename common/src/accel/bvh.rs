@@ -281,8 +281,9 @@ impl<M> Bvh<M> {
         stack: &mut Vec<(f64, Child)>,
     ) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
         let mut closest = t_max;
-        // The winner so far: its index in the list, the sphere and the hit.
-        let mut best: Option<(u32, &Sphere<M>, HitRecord<'_, M>)> = None;
+        // The winner so far, at `closest`: its index in the list and the sphere. Its record (a
+        // point and a division for the normal) is made once, for the last winner only.
+        let mut best: Option<(u32, &Sphere<M>)> = None;
         let mut child = self.root;
         loop {
             if child.is_leaf() {
@@ -290,16 +291,16 @@ impl<M> Bvh<M> {
                 for (sphere, index) in &self.spheres[leaf] {
                     let index = *index;
                     // Also take a hit at exactly the best t, to apply the list's tie rule.
-                    let Some(rec) = sphere.hit(ray, t_min, next_up(closest)) else {
+                    let Some(t) = sphere.nearest_root(ray, t_min, next_up(closest)) else {
                         continue;
                     };
-                    let wins = rec.t < closest
+                    let wins = t < closest
                         || best
                             .as_ref()
-                            .is_some_and(|(b, _, _)| rec.t == closest && index < *b);
+                            .is_some_and(|(b, _)| t == closest && index < *b);
                     if wins {
-                        closest = rec.t;
-                        best = Some((index, sphere, rec));
+                        closest = t;
+                        best = Some((index, sphere));
                     }
                 }
             } else {
@@ -353,7 +354,7 @@ impl<M> Bvh<M> {
             // Resume the nearest deferred subtree that can still hold a nearer hit.
             loop {
                 let Some((entry, deferred)) = stack.pop() else {
-                    return best.map(|(_, sphere, rec)| (sphere, rec));
+                    return best.map(|(_, sphere)| (sphere, sphere.record(ray, closest)));
                 };
                 if entry <= closest {
                     child = deferred;

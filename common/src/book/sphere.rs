@@ -92,20 +92,36 @@ impl<M> Sphere<M> {
 }
 
 // ANCHOR: sphere_hit
+impl<M> Sphere<M> {
+    /// The nearest root in `(t_min, t_max)`: the near one, or else the far one.
+    #[inline]
+    #[must_use]
+    pub fn nearest_root(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+        let (near, far) = self.roots(ray)?;
+        [near, far].into_iter().find(|&t| t_min < t && t < t_max)
+    }
+
+    /// The record of the ray's hit at `t`: the point, and the normal pointing out.
+    #[inline]
+    #[must_use]
+    pub fn record(&self, ray: &Ray, t: f64) -> HitRecord<'_, M> {
+        let p = ray.at(t);
+        HitRecord {
+            t,
+            p,
+            normal: (p - self.center) / self.radius,
+            material: &self.material,
+        }
+    }
+}
+
 impl<M> Hittable for Sphere<M> {
     type Material = M;
 
     #[inline]
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
-        let (near, far) = self.roots(ray)?;
-        let t = [near, far].into_iter().find(|&t| t_min < t && t < t_max)?;
-        let p = ray.at(t);
-        Some(HitRecord {
-            t,
-            p,
-            normal: (p - self.center) / self.radius,
-            material: &self.material,
-        })
+        let t = self.nearest_root(ray, t_min, t_max)?;
+        Some(self.record(ray, t))
     }
 
     fn hit_bounded(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(HitRecord<'_, M>, f64)> {
