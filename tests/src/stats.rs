@@ -185,6 +185,43 @@ pub fn binomial_p_value(successes: u64, trials: u64, p: f64) -> f64 {
     chi2_sf(z * z, 1.0)
 }
 
+/// The Kolmogorov–Smirnov test of `values` against the uniform distribution on [0, 1]: the
+/// largest gap D between their empirical distribution and the identity, and the probability of a
+/// gap at least as large if they are uniform (Kolmogorov's limit law with Stephens' correction
+/// for finite n, good to a few per cent of the value from n = 5).
+///
+/// Applied to the p-values of one test at many seeds, it is a test of the test: a right sampler
+/// gives uniform p-values, a slightly wrong one p-values that lean towards 0.
+#[must_use]
+pub fn ks_uniform(values: &[f64]) -> (f64, f64) {
+    assert!(!values.is_empty(), "no values to test");
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len() as f64;
+    let gap = v
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| ((i as f64 + 1.0) / n - x).max(x - i as f64 / n))
+        .fold(0.0, f64::max);
+    (gap, kolmogorov_q((n.sqrt() + 0.12 + 0.11 / n.sqrt()) * gap))
+}
+
+/// Kolmogorov's limit law: the probability that √n·D exceeds `lambda` for uniform values,
+/// Q(λ) = 2 Σ (−1)^(k−1) exp(−2k²λ²).
+#[must_use]
+pub fn kolmogorov_q(lambda: f64) -> f64 {
+    // Below λ ≈ 0.2 the series converges slowly, and Q is 1 to many digits.
+    if lambda < 0.2 {
+        return 1.0;
+    }
+    let terms = (1..=100u32).map(|k| {
+        let sign = if k % 2 == 1 { 1.0 } else { -1.0 };
+        let k = f64::from(k);
+        sign * (-2.0 * k * k * lambda * lambda).exp()
+    });
+    (2.0 * terms.sum::<f64>()).clamp(0.0, 1.0)
+}
+
 /// Running mean and variance (Welford), for moment tests.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Moments {
@@ -238,6 +275,26 @@ mod tests {
         }
         assert!((ln_gamma(10.0) - 362_880f64.ln()).abs() < 1e-12);
         assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn kolmogorov_smirnov_matches_its_tables_and_sees_a_lean() {
+        // Kolmogorov's distribution, tabulated: P(√n·D > 1.3581) = 0.05, P(√n·D > 1.6276) = 0.01.
+        assert!((kolmogorov_q(1.3581) - 0.05).abs() < 1e-4);
+        assert!((kolmogorov_q(1.6276) - 0.01).abs() < 1e-4);
+        assert_eq!(kolmogorov_q(0.1), 1.0);
+        // Evenly spaced values are as uniform as values can be: D = 1/(2n), no rejection.
+        let n = 1000;
+        let even: Vec<f64> = (0..n)
+            .map(|i| (f64::from(i) + 0.5) / f64::from(n))
+            .collect();
+        let (gap, q) = ks_uniform(&even);
+        assert!((gap - 0.5 / f64::from(n)).abs() < 1e-12 && q > 0.999);
+        // Squared uniforms lean towards 0: rejected.
+        let squared: Vec<f64> = (0..400)
+            .map(|i| ((f64::from(i) + 0.5) / 400.0).powi(2))
+            .collect();
+        assert!(ks_uniform(&squared).1 < 1e-6);
     }
 
     #[test]

@@ -2,7 +2,8 @@
 //! equal-solid-angle (or equal-area, equal-volume) cells, expected counts integrated exactly per
 //! cell, sparse cells pooled, α = 0.01 with a Šidák correction across the normals tested.
 //!
-//! The default run draws 200 000 samples per test; the long run (10 million) is
+//! The default run draws 200 000 samples per test; the long runs (10 million samples per test,
+//! and the short tests at 100 seeds each) are
 //! `cargo test --release -p weekend-tests --test sampling_chi2 -- --ignored`.
 
 use common::Vec3;
@@ -12,13 +13,17 @@ use common::book::random::{
 };
 use std::f64::consts::PI;
 use weekend_tests::bins::{SphereBins, mass};
-use weekend_tests::stats::{Chi2, chi2_test, sidak};
+use weekend_tests::stats::{Chi2, chi2_test, ks_uniform, sidak};
 
 const ALPHA: f64 = 0.01;
 const N_MU: usize = 21;
 const N_PHI: usize = 40;
 const SAMPLES: u64 = 200_000;
 const LONG: u64 = 10_000_000;
+/// The seed every short test draws with.
+const SEED: u64 = 0xC41;
+/// How many seeds the test of the tests runs the short tests at.
+const SEEDS: u64 = 100;
 
 /// The normals the diffuse samplers are tested about: the axes and two oblique directions.
 fn normals() -> [Vec3; 4] {
@@ -31,12 +36,23 @@ fn normals() -> [Vec3; 4] {
 }
 
 fn rng(k: u64) -> PixelRng {
-    pixel_rng(0xC41, k)
+    pixel_rng(SEED, k)
 }
 
 /// χ² of `diffuse` directions about `normal` against the band mass `mass`.
 fn diffuse_chi2(diffuse: Diffuse, normal: Vec3, n: u64, mass: fn(f64, f64) -> f64) -> Chi2 {
-    let mut rng = rng(normal.x.to_bits() ^ n);
+    diffuse_chi2_at(SEED, diffuse, normal, n, mass)
+}
+
+/// [`diffuse_chi2`] drawing with `seed`.
+fn diffuse_chi2_at(
+    seed: u64,
+    diffuse: Diffuse,
+    normal: Vec3,
+    n: u64,
+    mass: fn(f64, f64) -> f64,
+) -> Chi2 {
+    let mut rng = pixel_rng(seed, normal.x.to_bits() ^ n);
     let mut bins = SphereBins::new(normal, N_MU, N_PHI);
     for _ in 0..n {
         bins.add(diffuse.direction(normal, &mut rng));
@@ -152,21 +168,28 @@ fn books_in_ball_diffuse_is_not_lambertian_but_follows_cos_cubed() {
     }
 }
 
-#[test]
-fn the_test_rejects_a_slightly_wrong_sampler() {
-    // A uniform sphere sampler that loses 10% of the directions in one octant must fail, so the
-    // test sees more than the gross cos³ error. (Its power has limits: a 3% loss in an octant,
-    // 0.5 standard errors per cell at this count, gave p = 0.32 and passes unseen.)
-    let mut rng = rng(4);
+/// χ² of a uniform sphere sampler that drops the fraction `loss` of the directions in the
+/// positive octant, drawing with `seed`.
+fn octant_loss_chi2(seed: u64, loss: f64, n: u64) -> Chi2 {
+    let mut rng = pixel_rng(seed, 4);
     let mut bins = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), N_MU, N_PHI);
-    while bins.total < SAMPLES {
+    while bins.total < n {
         let d = random_unit_vector(&mut rng);
-        if d.x > 0.0 && d.y > 0.0 && d.z > 0.0 && uniform(&mut rng) < 0.1 {
+        if d.x > 0.0 && d.y > 0.0 && d.z > 0.0 && uniform(&mut rng) < loss {
             continue;
         }
         bins.add(d);
     }
-    let r = chi2_test(&bins.counts, &bins.expected(mass::uniform));
+    chi2_test(&bins.counts, &bins.expected(mass::uniform))
+}
+
+#[test]
+fn the_test_rejects_a_slightly_wrong_sampler() {
+    // A uniform sphere sampler that loses 10% of the directions in one octant must fail, so the
+    // test sees more than the gross cos³ error. (Its power has limits: a 3% loss in an octant,
+    // 0.5 standard errors per cell at this count, gave p = 0.32 and passes unseen; the test of
+    // the tests below sees it.)
+    let r = octant_loss_chi2(SEED, 0.1, SAMPLES);
     eprintln!(
         "10% octant loss: χ² = {:.1}, p = {:.2e}",
         r.statistic, r.p_value
@@ -192,4 +215,50 @@ fn long_run_of_every_sampler() {
         let r = diffuse_chi2(Diffuse::InBall, n, LONG, mass::cos_cubed);
         assert_fits(&format!("in-ball vs cos³ about {n:?}"), &r, level);
     }
+}
+
+/// The Kolmogorov–Smirnov test of `p_values` against the uniform law they follow if every test
+/// behind them drew from the density it was tested against.
+fn p_values_uniform(what: &str, p_values: &[f64]) -> f64 {
+    let (gap, p) = ks_uniform(p_values);
+    let below = |x: f64| p_values.iter().filter(|&&v| v < x).count();
+    eprintln!(
+        "{what}: {} p-values, Kolmogorov–Smirnov D = {gap:.4}, p = {p:.2e}; {} below 0.01, {} below 0.0025",
+        p_values.len(),
+        below(0.01),
+        below(0.0025)
+    );
+    p
+}
+
+#[test]
+#[ignore = "long: the short diffuse tests at 100 seeds (about a minute in release)"]
+fn the_short_tests_p_values_are_uniform_over_seeds() {
+    // One short test at one seed is one draw: at its level it rejects a right sampler now and then
+    // (Šidák's 1 % across the four normals), and a change of stream draws anew. Its p-values over
+    // many seeds tell a chance rejection from a pattern: uniform for a right sampler, leaning to
+    // 0 for a wrong one, even one too slightly wrong for any single short test to see.
+    for (diffuse, mass) in [
+        (Diffuse::InBall, mass::cos_cubed as fn(f64, f64) -> f64),
+        (Diffuse::Lambertian, mass::cosine),
+    ] {
+        let p_values: Vec<f64> = (0..SEEDS)
+            .flat_map(|k| normals().map(move |n| (k, n)))
+            .map(|(k, n)| diffuse_chi2_at(SEED + k, diffuse, n, SAMPLES, mass).p_value)
+            .collect();
+        let p = p_values_uniform(&format!("{diffuse:?}"), &p_values);
+        assert!(p > ALPHA, "{diffuse:?}: p-values not uniform over seeds");
+    }
+    // The 3% octant loss that passes a short test at its seed leans them: rejected.
+    let leaning: Vec<f64> = (0..SEEDS)
+        .map(|k| octant_loss_chi2(SEED + k, 0.03, SAMPLES).p_value)
+        .collect();
+    let at_seed = octant_loss_chi2(SEED, 0.03, SAMPLES);
+    eprintln!(
+        "3% octant loss at the short tests' seed: p = {:.2}",
+        at_seed.p_value
+    );
+    assert!(at_seed.p_value > ALPHA);
+    let p = p_values_uniform("3% octant loss", &leaning);
+    assert!(p < ALPHA, "the test of the tests missed a 3% loss");
 }
