@@ -2,8 +2,8 @@
 //! what it hands out watches two renders of the cover that trace eight times as many rays as each
 //! other; the allocations must not follow the rays.
 
-use ch12_cover::render_cover;
 use ch12_cover::scene::{Layout, world};
+use ch12_cover::{render_cover, render_in_pairs};
 use common::accel::bvh::Bvh;
 use common::book::hittable::HittableList;
 use common::plumbing::render::RenderSettings;
@@ -39,29 +39,26 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static COUNTING: Counting = Counting;
 
-/// Allocations made and rays traced by one render of `world` at `samples` per pixel.
-fn allocations<H>(world: &H, samples: u32, threads: usize) -> (u64, u64)
-where
-    H: common::book::hittable::Hittable<Material = common::book::material::Material> + Sync,
-{
+/// A render of the cover: the rays it traced.
+type Render<'a> = &'a dyn Fn(&RenderSettings) -> u64;
+
+/// Allocations made and rays traced by one `render` at `samples` per pixel.
+fn allocations(render: Render<'_>, samples: u32, threads: usize) -> (u64, u64) {
     let settings = RenderSettings::new(48, 32)
         .jittered(samples)
         .seed(2)
         .threads(threads);
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let rays = render_cover(world, &settings).stats.rays;
+    let rays = render(&settings);
     (ALLOCATIONS.load(Ordering::Relaxed) - before, rays)
 }
 
 /// Panics unless eight times the rays cost (almost) no more allocations.
-fn assert_flat<H>(name: &str, world: &H, threads: usize)
-where
-    H: common::book::hittable::Hittable<Material = common::book::material::Material> + Sync,
-{
+fn assert_flat(name: &str, render: Render<'_>, threads: usize) {
     // A warm-up: each render's pool starts new threads, whose stacks grow once per render.
-    let _ = allocations(world, 1, threads);
-    let (few, few_rays) = allocations(world, 1, threads);
-    let (many, many_rays) = allocations(world, 8, threads);
+    let _ = allocations(render, 1, threads);
+    let (few, few_rays) = allocations(render, 1, threads);
+    let (many, many_rays) = allocations(render, 8, threads);
     let extra_rays = many_rays - few_rays;
     eprintln!(
         "{name}, {threads} thread(s): {few} allocations for {few_rays} rays, {many} for {many_rays}"
@@ -80,7 +77,9 @@ fn tracing_rays_through_the_list_and_the_bvh_allocates_nothing_per_ray() {
     let list: HittableList<_> = world(Layout::Book);
     let bvh = Bvh::from(list.clone());
     for threads in [1, 2] {
-        assert_flat("list", &list, threads);
-        assert_flat("bvh", &bvh, threads);
+        assert_flat("list", &|s| render_cover(&list, s).stats.rays, threads);
+        assert_flat("bvh", &|s| render_cover(&bvh, s).stats.rays, threads);
+        let pairs = |s: &RenderSettings| render_in_pairs(&bvh, s).stats.rays;
+        assert_flat("bvh in pairs", &pairs, threads);
     }
 }

@@ -4,13 +4,15 @@
 pub mod scene;
 
 use common::accel::bvh::Bvh;
+use common::accel::pairs::Pairs;
 use common::book::camera::Camera;
 use common::book::hittable::{Hittable, HittableList};
 use common::book::material::Material;
+use common::book::sampling::Sampler;
 use common::book::sphere::Sphere;
 use common::book::trace::Tracer;
-use common::book::vec3::{Point3, Vec3};
-use common::plumbing::render::{RenderSettings, Rendered, render};
+use common::book::vec3::{Color, Point3, Vec3};
+use common::plumbing::render::{RenderSettings, Rendered, render, render_by_rows};
 
 /// The book's image size.
 pub const SIZE: (u32, u32) = (1200, 800);
@@ -43,7 +45,8 @@ pub fn camera(aspect: f64) -> Camera {
 pub enum Accel {
     /// The book's: test every sphere in turn.
     List,
-    /// A bounding volume hierarchy (`common::accel::bvh`): the same image, found sooner.
+    /// A bounding volume hierarchy (`common::accel::bvh`), walked by two pixels' paths at a
+    /// time (`common::accel::pairs`): the same image, found sooner.
     #[default]
     Bvh,
 }
@@ -57,8 +60,27 @@ pub fn render_with(
 ) -> Rendered {
     match accel {
         Accel::List => render_cover(&world, settings),
-        Accel::Bvh => render_cover(&Bvh::from(world), settings),
+        Accel::Bvh => render_in_pairs(&Bvh::from(world), settings),
     }
+}
+
+/// [`render_cover`] through a tree, its pixels traced two at a time: the same image.
+#[must_use]
+pub fn render_in_pairs(world: &Bvh<Material>, settings: &RenderSettings) -> Rendered {
+    let camera = camera(settings.aspect());
+    let size = (settings.width, settings.height);
+    let pairs = Pairs::new(
+        world,
+        &camera,
+        Tracer::BOOK,
+        settings.sampling,
+        size,
+        settings.stream(),
+    )
+    .expect("the book's tracer, which the pairs follow");
+    render_by_rows(settings, sample(&camera, world), |j, out, stopped| {
+        pairs.row(j, out, stopped)
+    })
 }
 
 /// Renders `world` through the cover's camera with the sampling in `settings`.
@@ -68,10 +90,21 @@ where
     H: Hittable<Material = Material> + Sync,
 {
     let camera = camera(settings.aspect());
+    render(settings, sample(&camera, world))
+}
+
+/// The colour one sample of image point (u, v) sees of `world`.
+fn sample<'a, H>(
+    camera: &'a Camera,
+    world: &'a H,
+) -> impl Fn(f64, f64, &mut Sampler) -> Color + Sync + 'a
+where
+    H: Hittable<Material = Material> + Sync,
+{
     // ANCHOR: sample
-    render(settings, |u, v, sampler| {
+    |u, v, sampler| {
         let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
         Tracer::BOOK.ray_color(&ray, world, sampler)
-    })
+    }
     // ANCHOR_END: sample
 }

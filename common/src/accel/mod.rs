@@ -1,5 +1,7 @@
 //! Beyond the book: acceleration, the boxes and the bounding volume hierarchy that find a ray's
-//! hit among thousands of spheres without testing each.
+//! hit among thousands of spheres without testing each, and the pairs of pixels whose paths
+//! walk it together.
 
 pub mod aabb;
 pub mod bvh;
+pub mod pairs;

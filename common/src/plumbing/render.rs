@@ -168,12 +168,29 @@ pub fn render<F>(settings: &RenderSettings, sample: F) -> Rendered
 where
     F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
 {
+    render_by_rows(settings, &sample, |j, out, stopped| {
+        render_row(settings, j, out, &sample, stopped)
+    })
+}
+
+/// Renders as [`render`] does, but on threads each row by `draw_row(j, out, stopped)`: row j
+/// (counted from the bottom) into `out`, returning its rays and non-finite samples, and giving
+/// up once `stopped()` is true. It must give every pixel the colour `sample` gives it, which
+/// renders instead in passes (watched, or in the browser).
+pub fn render_by_rows<F, R>(settings: &RenderSettings, sample: F, draw_row: R) -> Rendered
+where
+    F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
+    R: Fn(u32, &mut [Color], &dyn Fn() -> bool) -> (u64, u64) + Sync,
+{
     #[cfg(target_family = "wasm")]
-    return render_in_passes(settings, sample);
+    {
+        drop(draw_row);
+        return render_in_passes(settings, sample);
+    }
     #[cfg(not(target_family = "wasm"))]
     match settings.watch {
         Some(_) => render_in_passes(settings, sample),
-        None => render_on_threads(settings, sample),
+        None => render_on_threads(settings, draw_row),
     }
 }
 
@@ -203,9 +220,9 @@ where
 
 /// Renders rows in parallel on a thread pool of `settings.threads`.
 #[cfg(not(target_family = "wasm"))]
-fn render_on_threads<F>(settings: &RenderSettings, sample: F) -> Rendered
+fn render_on_threads<R>(settings: &RenderSettings, draw_row: R) -> Rendered
 where
-    F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
+    R: Fn(u32, &mut [Color], &dyn Fn() -> bool) -> (u64, u64) + Sync,
 {
     let (nx, ny) = (settings.width as usize, settings.height as usize);
     let pool = rayon::ThreadPoolBuilder::new()
@@ -224,6 +241,12 @@ where
     let order = row_order(settings.height);
     let rows: Vec<Mutex<&mut [Color]>> = pixels.chunks_mut(nx).map(Mutex::new).collect();
     let next = AtomicUsize::new(0);
+    let stopped = || {
+        settings
+            .interrupt
+            .as_ref()
+            .is_some_and(Interrupt::is_raised)
+    };
     let counts = pool.broadcast(|_| {
         let mut counts = (0, 0);
         while let Some(&row) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
@@ -232,7 +255,7 @@ where
                 .expect("a row no other thread holds");
             // Rows are stored top first; the book counts j from the bottom.
             let j = settings.height - 1 - row;
-            let (rays, non_finite) = render_row(settings, j, &mut out, &sample);
+            let (rays, non_finite) = draw_row(j, &mut out, &stopped);
             counts = (counts.0 + rays, counts.1 + non_finite);
             progress.inc(1);
         }
@@ -276,19 +299,18 @@ where
 }
 
 /// Renders row `j` (counted from the bottom) into `out`; returns (rays, non-finite samples).
-#[cfg(not(target_family = "wasm"))]
-fn render_row<F>(settings: &RenderSettings, j: u32, out: &mut [Color], sample: &F) -> (u64, u64)
+fn render_row<F>(
+    settings: &RenderSettings,
+    j: u32,
+    out: &mut [Color],
+    sample: &F,
+    stopped: &dyn Fn() -> bool,
+) -> (u64, u64)
 where
     F: Fn(f64, f64, &mut Sampler) -> Color,
 {
     let (mut rays, mut non_finite) = (0, 0);
     let stream = settings.stream();
-    let stopped = || {
-        settings
-            .interrupt
-            .as_ref()
-            .is_some_and(Interrupt::is_raised)
-    };
     // Polled every sample, so even one pixel of millions of samples stops promptly: once the
     // flag is up, the pixel's remaining samples cost a draw each and trace nothing.
     let polled = |u: f64, v: f64, s: &mut Sampler| {
