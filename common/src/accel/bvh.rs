@@ -405,8 +405,8 @@ impl<M> Bvh<M> {
     /// found by walking the tree for both in turn.
     ///
     /// One walk is a chain: a node's boxes are tested before the next node is known. Stepping
-    /// two walks in turn lets the processor work on one ray's node while the other's waits:
-    /// on the cover about 1.12 times as fast as two walks one after the other.
+    /// two walks in turn lets the processor work on one ray's node while the other's waits
+    /// (`accel::pairs`: the cover renders 1.07–1.08 times as fast).
     pub fn hit_pair(&self, rays: [&Ray; 2], t_min: f64) -> [Option<HitRecord<'_, M>>; 2] {
         if self.spheres.is_empty() {
             return [None, None];
