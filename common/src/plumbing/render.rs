@@ -168,6 +168,9 @@ pub fn render<F>(settings: &RenderSettings, sample: F) -> Rendered
 where
     F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
 {
+    #[cfg(target_family = "wasm")]
+    return render_in_passes(settings, sample);
+    #[cfg(not(target_family = "wasm"))]
     render_by_rows(settings, &sample, |j, out, stopped| {
         render_row(settings, j, out, &sample, stopped)
     })
@@ -185,7 +188,7 @@ where
     #[cfg(target_family = "wasm")]
     {
         drop(draw_row);
-        return render_in_passes(settings, sample);
+        render_in_passes(settings, sample)
     }
     #[cfg(not(target_family = "wasm"))]
     match settings.watch {
@@ -298,7 +301,9 @@ where
     })
 }
 
-/// Renders row `j` (counted from the bottom) into `out`; returns (rays, non-finite samples).
+/// Renders row `j` (counted from the bottom) into `out`, a pixel at a time, until `stopped()`;
+/// returns (rays, non-finite samples).
+#[cfg(not(target_family = "wasm"))]
 fn render_row<F>(
     settings: &RenderSettings,
     j: u32,
