@@ -72,7 +72,7 @@ impl<'a> Pairs<'a> {
 
     /// Renders row `j` (counted from the bottom) into `out`, two pixels at a time; returns the
     /// rays traced and the non-finite samples left out. Stops, leaving the row unfinished, as
-    /// soon as `stopped` says so (it is asked before each sample).
+    /// soon as `stopped` says so (it is asked before each bounce).
     pub fn row(&self, j: u32, out: &mut [Color], stopped: &dyn Fn() -> bool) -> (u64, u64) {
         let (mut rays, mut non_finite) = (0, 0);
         if self.sampling.samples() == 0 {
@@ -102,7 +102,7 @@ impl<'a> Pairs<'a> {
                 b = start(&mut next);
             }
         }
-        // The row's last pixel, if it has no partner left.
+        // The pixel still going once the row has none left to pair with it, traced alone.
         for mut p in [a, b].into_iter().flatten() {
             loop {
                 if stopped() {
