@@ -13,7 +13,7 @@ use crate::book::hittable::{HitRecord, Hittable};
 use crate::book::material::Material;
 use crate::book::random::pixel_rng;
 use crate::book::ray::Ray;
-use crate::book::sampling::{Sampler, Sampling};
+use crate::book::sampling::{Mean, Sampler, Sampling};
 use crate::book::trace::Tracer;
 use crate::book::vec3::{Color, Vec3};
 
@@ -29,14 +29,12 @@ pub struct Pairs<'a> {
     stream: u64,
 }
 
-/// One pixel being traced: its generator, its running sum, and the path of its current sample.
+/// One pixel being traced: its generator, the mean of its samples, and its current sample's path.
 struct Pixel {
     i: u32,
     sampler: Sampler,
     sample: u32,
-    sum: Color,
-    finite: u32,
-    non_finite: u64,
+    mean: Mean,
     ray: Ray,
     throughput: Color,
     depth: u32,
@@ -83,9 +81,10 @@ impl<'a> Pairs<'a> {
         let start = |next: &mut std::ops::Range<u32>| next.next().map(|i| self.pixel(i, j));
         let (mut a, mut b) = (start(&mut next), start(&mut next));
         let mut finish = |p: &Pixel, out: &mut [Color]| {
-            out[p.i as usize] = p.color();
+            let done = p.mean.pixel();
+            out[p.i as usize] = done.color;
             rays += p.sampler.rays();
-            non_finite += p.non_finite;
+            non_finite += done.non_finite;
         };
         while let (Some(pa), Some(pb)) = (&mut a, &mut b) {
             if stopped() {
@@ -125,9 +124,7 @@ impl<'a> Pairs<'a> {
             i,
             sampler: Sampler::new(pixel_rng(self.stream, index)),
             sample: 0,
-            sum: Color::ZERO,
-            finite: 0,
-            non_finite: 0,
+            mean: Mean::default(),
             ray: Ray::new(Vec3::ZERO, Vec3::ZERO),
             throughput: Color::ONE,
             depth: 0,
@@ -176,30 +173,13 @@ impl<'a> Pairs<'a> {
         let Some(color) = seen else {
             return false;
         };
-        // A NaN or infinity is left out and counted, as `pixel_color` does.
-        if color.is_finite() {
-            pixel.sum += color;
-            pixel.finite += 1;
-        } else {
-            pixel.non_finite += 1;
-        }
+        pixel.mean.add(color);
         pixel.sample += 1;
         if pixel.sample == self.sampling.samples() {
             return true;
         }
         self.aim(pixel, j);
         false
-    }
-}
-
-impl Pixel {
-    /// The average of its finite samples.
-    fn color(&self) -> Color {
-        if self.finite > 0 {
-            self.sum / f64::from(self.finite)
-        } else {
-            Color::ZERO
-        }
     }
 }
 

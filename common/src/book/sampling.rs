@@ -102,6 +102,42 @@ pub struct Pixel {
 }
 
 // ANCHOR: pixel_color
+/// The running average of a pixel's samples, leaving out (and counting) NaNs and infinities.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Mean {
+    sum: Color,
+    finite: u32,
+    non_finite: u64,
+}
+
+impl Mean {
+    /// Adds one sample's colour.
+    #[inline]
+    pub fn add(&mut self, c: Color) {
+        // A NaN or infinity would poison the whole pixel: leave it out and count it.
+        if c.is_finite() {
+            self.sum += c;
+            self.finite += 1;
+        } else {
+            self.non_finite += 1;
+        }
+    }
+
+    /// The average of the finite samples so far (black if none was), and those left out.
+    #[must_use]
+    pub fn pixel(&self) -> Pixel {
+        let color = if self.finite > 0 {
+            self.sum / f64::from(self.finite)
+        } else {
+            Color::ZERO
+        };
+        Pixel {
+            color,
+            non_finite: self.non_finite,
+        }
+    }
+}
+
 /// The colour of pixel (i, j), counted from the bottom left of an nx × ny image: the average
 /// of the colours `sample(u, v, sampler)` sees through each of the pixel's sample points.
 pub fn pixel_color<F>(
@@ -116,24 +152,15 @@ where
     F: Fn(f64, f64, &mut Sampler) -> Color,
 {
     let (nx, ny) = (f64::from(size.0), f64::from(size.1));
-    let mut sum = Color::ZERO;
-    let (mut finite, mut non_finite) = (0u32, 0u64);
+    let mut mean = Mean::default();
     for s in 0..sampling.samples() {
         let (du, dv) = sampling.offset(s, &mut sampler.rng);
-        let c = sample((f64::from(i) + du) / nx, (f64::from(j) + dv) / ny, sampler);
-        // A NaN or infinity would poison the whole pixel: leave it out and count it.
-        if c.is_finite() {
-            sum += c;
-            finite += 1;
-        } else {
-            non_finite += 1;
-        }
+        mean.add(sample(
+            (f64::from(i) + du) / nx,
+            (f64::from(j) + dv) / ny,
+            sampler,
+        ));
     }
-    let color = if finite > 0 {
-        sum / f64::from(finite)
-    } else {
-        Color::ZERO
-    };
-    Pixel { color, non_finite }
+    mean.pixel()
 }
 // ANCHOR_END: pixel_color

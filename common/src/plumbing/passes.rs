@@ -8,7 +8,7 @@
 
 use crate::book::image::Image;
 use crate::book::random::pixel_rng;
-use crate::book::sampling::{Sampler, Sampling};
+use crate::book::sampling::{Mean, Sampler, Sampling};
 use crate::book::vec3::Color;
 use std::fmt;
 use std::sync::Arc;
@@ -38,7 +38,7 @@ impl Progress<'_> {
     /// The image so far: each pixel's average over the samples it has.
     #[must_use]
     pub fn image(&self) -> Image {
-        let pixels = self.pixels.iter().map(Pixel::average).collect();
+        let pixels = self.pixels.iter().map(|p| p.mean.pixel().color).collect();
         Image::from_pixels(self.width, self.height, pixels)
     }
 }
@@ -67,23 +67,10 @@ impl PartialEq for Watch {
     }
 }
 
-/// One pixel between passes: its generator, and the sum and count of its finite samples.
+/// One pixel between passes: its generator, and the mean of its samples so far.
 struct Pixel {
     sampler: Sampler,
-    sum: Color,
-    finite: u32,
-    non_finite: u64,
-}
-
-impl Pixel {
-    /// The average `pixel_color` returns: black if no sample was finite.
-    fn average(&self) -> Color {
-        if self.finite > 0 {
-            self.sum / f64::from(self.finite)
-        } else {
-            Color::ZERO
-        }
-    }
+    mean: Mean,
 }
 
 /// What [`render_passes`] returns: the pixels top row first, the rays traced and the samples
@@ -119,9 +106,7 @@ where
                 stream,
                 u64::from(j) * u64::from(width) + u64::from(i),
             )),
-            sum: Color::ZERO,
-            finite: 0,
-            non_finite: 0,
+            mean: Mean::default(),
         })
         .collect();
     let total = sampling.samples();
@@ -143,17 +128,8 @@ where
             let start = row as usize * width as usize;
             for (i, p) in (0..width).zip(&mut pixels[start..start + width as usize]) {
                 let (du, dv) = sampling.offset(s, &mut p.sampler.rng);
-                let c = sample(
-                    (f64::from(i) + du) / nx,
-                    (f64::from(j) + dv) / ny,
-                    &mut p.sampler,
-                );
-                if c.is_finite() {
-                    p.sum += c;
-                    p.finite += 1;
-                } else {
-                    p.non_finite += 1;
-                }
+                let (u, v) = ((f64::from(i) + du) / nx, (f64::from(j) + dv) / ny);
+                p.mean.add(sample(u, v, &mut p.sampler));
             }
             show(&pixels, s, row + 1);
         }
@@ -161,7 +137,7 @@ where
     show(&pixels, total, 0);
     Passes {
         rays: pixels.iter().map(|p| p.sampler.rays()).sum(),
-        non_finite: pixels.iter().map(|p| p.non_finite).sum(),
-        pixels: pixels.iter().map(Pixel::average).collect(),
+        non_finite: pixels.iter().map(|p| p.mean.pixel().non_finite).sum(),
+        pixels: pixels.iter().map(|p| p.mean.pixel().color).collect(),
     }
 }
