@@ -19,6 +19,7 @@
 mod build;
 
 use crate::accel::aabb::{Aabb, RayInverse};
+use crate::accel::behind::behind;
 use crate::book::hittable::{HitRecord, Hittable, HittableList};
 use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;
@@ -341,6 +342,10 @@ impl<M> Bvh<M> {
             let leaf = child.first as usize..(child.first + child.count) as usize;
             for (sphere, index) in &self.spheres[leaf] {
                 let index = *index;
+                // Most misses are the sphere the ray has just left: skip their full test.
+                if behind(sphere, walk.ray, walk.t_min) {
+                    continue;
+                }
                 // Also take a hit at exactly the best t, to apply the list's tie rule.
                 let limit = next_up(walk.closest);
                 let Some(t) = sphere.nearest_root(walk.ray, walk.t_min, limit) else {

@@ -3,5 +3,6 @@
 //! walk it together.
 
 pub mod aabb;
+pub mod behind;
 pub mod bvh;
 pub mod pairs;
