@@ -70,7 +70,10 @@ mod tests {
             let found = sphere.nearest_root(&ray, t_min, f64::INFINITY);
             if behind(&sphere, &ray, t_min) {
                 culled += 1;
-                assert!(found.is_none(), "{sphere:?} {ray:?} t_min {t_min}: {found:?}");
+                assert!(
+                    found.is_none(),
+                    "{sphere:?} {ray:?} t_min {t_min}: {found:?}"
+                );
             } else {
                 hits_kept += usize::from(found.is_some());
                 near_kept += usize::from(n % 5 == 4 && found.is_some_and(|t| t < 2.0 * t_min));
