@@ -23,7 +23,7 @@ use crate::book::sphere::Sphere;
 #[must_use]
 pub fn behind<M>(sphere: &Sphere<M>, ray: &Ray, t_min: f64) -> bool {
     let f = ray.origin - sphere.center;
-    // The same expressions as the full test's, so the compiler computes them once for both.
+    // The same expressions as the full test's, so the compiler can compute them once for both.
     let half_b = f.dot(ray.direction);
     let c = f.length_squared() - sphere.radius * sphere.radius;
     // b > 0, so that the full test's q = −(b + √Δ) is surely negative.
