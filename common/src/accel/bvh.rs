@@ -227,7 +227,7 @@ impl<M> Bvh<M> {
         }
         // No test of the whole tree's box: the root node tests its children's boxes anyway.
         let traversal = RayInverse::new(ray);
-        DEFERRED.with_borrow_mut(|stack| {
+        DEFERRED.with_borrow_mut(|[stack, _]| {
             stack.clear();
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2")
@@ -243,9 +243,11 @@ impl<M> Bvh<M> {
 }
 
 thread_local! {
-    /// Each thread's stack of deferred subtrees, kept from ray to ray: no allocation per ray once
-    /// it has grown, and nothing to clear but its length.
-    static DEFERRED: std::cell::RefCell<Vec<(f64, Child)>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// Each thread's stacks of deferred subtrees, kept from ray to ray: no allocation per ray once
+    /// they have grown, and nothing to clear but their lengths. A ray walked alone uses the
+    /// first; two walked in turn ([`Bvh::hit_pair`]) use both.
+    static DEFERRED: std::cell::RefCell<[Vec<(f64, Child)>; 2]> =
+        const { std::cell::RefCell::new([Vec::new(), Vec::new()]) };
 }
 
 impl<M> Bvh<M> {
@@ -416,7 +418,7 @@ impl<M> Bvh<M> {
         if self.spheres.is_empty() {
             return [None, None];
         }
-        PAIRED.with_borrow_mut(|stacks| {
+        DEFERRED.with_borrow_mut(|stacks| {
             let [a, b] = stacks;
             a.clear();
             b.clear();
@@ -477,12 +479,6 @@ impl<M> Bvh<M> {
         }
         [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
     }
-}
-
-thread_local! {
-    /// Each thread's two stacks for [`Bvh::hit_pair`], kept from pair to pair as `DEFERRED` is.
-    static PAIRED: std::cell::RefCell<[Vec<(f64, Child)>; 2]> =
-        const { std::cell::RefCell::new([Vec::new(), Vec::new()]) };
 }
 
 #[cfg(test)]
