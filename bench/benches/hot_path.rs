@@ -4,6 +4,7 @@
 use ch12_cover::scene::{Layout, world};
 use ch12_cover::{Accel, render_cover, render_with};
 use common::accel::bvh::Bvh;
+use common::accel::tiles::Tiles;
 use common::book::camera::Camera;
 use common::book::diffuse::Diffuse;
 use common::book::hittable::{HitRecord, Hittable};
@@ -26,12 +27,26 @@ fn main() {
 /// Rays per batch in the per-ray benchmarks.
 const RAYS: usize = 1024;
 
-/// Camera rays of the cover at 1200 × 800, drawn once.
-fn cover_rays() -> Vec<Ray> {
+/// A camera ray and the pixel (i, j) it was drawn through.
+type PixelRay = ((u32, u32), Ray);
+
+/// Camera rays of the cover at 1200 × 800, drawn once, each with its pixel.
+fn cover_rays() -> Vec<PixelRay> {
     let camera = ch12_cover::camera(1.5);
     let mut rng = pixel_rng(1, 2);
     (0..RAYS)
-        .map(|_| camera.get_ray_through_lens(uniform(&mut rng), uniform(&mut rng), &mut rng))
+        .map(|_| {
+            let (i, j) = (
+                (uniform(&mut rng) * 1200.0) as u32,
+                (uniform(&mut rng) * 800.0) as u32,
+            );
+            let (u, v) = (
+                f64::from(i) + uniform(&mut rng),
+                f64::from(j) + uniform(&mut rng),
+            );
+            let ray = camera.get_ray_through_lens(u / 1200.0, v / 800.0, &mut rng);
+            ((i, j), ray)
+        })
         .collect()
 }
 
@@ -55,20 +70,34 @@ fn sphere_hit(bencher: Bencher) {
     });
 }
 
-#[divan::bench(args = ["list", "bvh"])]
+/// A camera ray through the list, the tree, or its tile's spheres (`accel::tiles`, the tiles
+/// gathered before timing).
+#[divan::bench(args = ["list", "bvh", "tiles"])]
 fn cover_camera_rays(bencher: Bencher, accel: &str) {
     let list = world(Layout::Book);
     let rays = cover_rays();
-    let count = |w: &dyn Fn(&Ray) -> bool| rays.iter().filter(|r| w(r)).count();
-    if accel == "bvh" {
-        let bvh = Bvh::from(list);
-        bencher
-            .counter(ItemsCount::new(RAYS))
-            .bench_local(|| count(&|r| black_box(&bvh).hit(r, 0.001, f64::INFINITY).is_some()));
-    } else {
-        bencher
-            .counter(ItemsCount::new(RAYS))
-            .bench_local(|| count(&|r| black_box(&list).hit(r, 0.001, f64::INFINITY).is_some()));
+    let count = |w: &dyn Fn(&PixelRay) -> bool| rays.iter().filter(|r| w(r)).count();
+    let bvh = Bvh::from(list.clone());
+    let camera = ch12_cover::camera(1.5);
+    let tiles = Tiles::new(&bvh, &camera, (1200, 800));
+    let bench = bencher.counter(ItemsCount::new(RAYS));
+    match accel {
+        "list" => bench.bench_local(|| {
+            count(&|(_, r)| black_box(&list).hit(r, 0.001, f64::INFINITY).is_some())
+        }),
+        "bvh" => bench.bench_local(|| {
+            count(&|(_, r)| black_box(&bvh).hit(r, 0.001, f64::INFINITY).is_some())
+        }),
+        _ => {
+            // Gather every tile the rays fall in once, outside the timing.
+            count(&|&((i, j), _)| !tiles.of(i, j).is_empty());
+            bench.bench_local(|| {
+                count(&|&((i, j), r)| {
+                    let among = black_box(&tiles).of(i, j);
+                    bvh.hit_among(&r, 0.001, among).is_some()
+                })
+            });
+        }
     }
 }
 

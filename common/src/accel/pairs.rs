@@ -1,5 +1,6 @@
 //! Beyond the book: a row of pixels traced two at a time, their paths stepped through the tree
-//! together ([`Bvh::hit_pair`]), so one ray's search runs while the other's waits.
+//! together ([`Bvh::hit_pair`]), so one ray's search runs while the other's waits. A camera ray
+//! does not walk the tree: it tests the few spheres its tile's beam may meet (`accel::tiles`).
 //!
 //! Each pixel keeps its own generator and draws from it in the order it would alone: its
 //! samples one after the other, each path's bounces in turn. Which pixel it is paired with
@@ -7,6 +8,7 @@
 //! the plain render gives it, bit for bit (`tests/tests/bvh.rs`).
 
 use crate::accel::bvh::Bvh;
+use crate::accel::tiles::Tiles;
 use crate::book::acne::AcneGuard;
 use crate::book::camera::Camera;
 use crate::book::hittable::{HitRecord, Hittable};
@@ -18,7 +20,7 @@ use crate::book::trace::Tracer;
 use crate::book::vec3::{Color, Vec3};
 
 /// What every pixel of an image shares: the scene, the camera, the tracer and the sampling.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct Pairs<'a> {
     world: &'a Bvh<Material>,
     camera: &'a Camera,
@@ -27,6 +29,8 @@ pub struct Pairs<'a> {
     sampling: Sampling,
     size: (u32, u32),
     stream: u64,
+    /// The spheres each tile's camera rays may meet.
+    tiles: Tiles<'a, Material>,
 }
 
 /// One pixel being traced: its generator, the mean of its samples, and its current sample's path.
@@ -38,6 +42,23 @@ struct Pixel {
     ray: Ray,
     throughput: Color,
     depth: u32,
+}
+
+/// What a row's finished pixels add up to: the rays traced and the non-finite samples left out.
+#[derive(Default)]
+struct Tally {
+    rays: u64,
+    non_finite: u64,
+}
+
+impl Tally {
+    /// Writes the finished `pixel` into `out` and counts what it took.
+    fn finish(&mut self, pixel: &Pixel, out: &mut [Color]) {
+        let done = pixel.mean.pixel();
+        out[pixel.i as usize] = done.color;
+        self.rays += pixel.sampler.rays();
+        self.non_finite += done.non_finite;
+    }
 }
 
 impl<'a> Pairs<'a> {
@@ -65,60 +86,80 @@ impl<'a> Pairs<'a> {
             sampling,
             size,
             stream,
+            tiles: Tiles::new(world, camera, size),
         })
     }
 
     /// Renders row `j` (counted from the bottom) into `out`, two pixels at a time; returns the
     /// rays traced and the non-finite samples left out. Stops, leaving the row unfinished, as
-    /// soon as `stopped` says so (it is asked before each bounce).
+    /// soon as `stopped` says so (it is asked before each pixel and each walk of the tree).
     pub fn row(&self, j: u32, out: &mut [Color], stopped: &dyn Fn() -> bool) -> (u64, u64) {
-        let (mut rays, mut non_finite) = (0, 0);
+        let mut tally = Tally::default();
         if self.sampling.samples() == 0 {
             out.fill(Color::ZERO);
-            return (rays, non_finite);
+            return (0, 0);
         }
         let mut next = 0..self.size.0.min(out.len() as u32);
-        let start = |next: &mut std::ops::Range<u32>| next.next().map(|i| self.pixel(i, j));
-        let (mut a, mut b) = (start(&mut next), start(&mut next));
-        let mut finish = |p: &Pixel, out: &mut [Color]| {
-            let done = p.mean.pixel();
-            out[p.i as usize] = done.color;
-            rays += p.sampler.rays();
-            non_finite += done.non_finite;
-        };
+        let mut a = self.start(&mut next, j, out, &mut tally, stopped);
+        let mut b = self.start(&mut next, j, out, &mut tally, stopped);
         while let (Some(pa), Some(pb)) = (&mut a, &mut b) {
             if stopped() {
-                return (rays, non_finite);
+                return (tally.rays, tally.non_finite);
             }
             let [ha, hb] = self.world.hit_pair([&pa.ray, &pb.ray], self.t_min);
             let (done_a, done_b) = (self.advance(pa, ha, j), self.advance(pb, hb, j));
             if done_a {
-                finish(pa, out);
-                a = start(&mut next);
+                tally.finish(pa, out);
+                a = self.start(&mut next, j, out, &mut tally, stopped);
             }
             if done_b {
-                finish(pb, out);
-                b = start(&mut next);
+                tally.finish(pb, out);
+                b = self.start(&mut next, j, out, &mut tally, stopped);
             }
         }
         // The pixel still going once the row has none left to pair with it, traced alone.
         for mut p in [a, b].into_iter().flatten() {
             loop {
                 if stopped() {
-                    return (rays, non_finite);
+                    return (tally.rays, tally.non_finite);
                 }
                 let hit = self.world.hit(&p.ray, self.t_min, f64::INFINITY);
                 if self.advance(&mut p, hit, j) {
                     break;
                 }
             }
-            finish(&p, out);
+            tally.finish(&p, out);
         }
-        (rays, non_finite)
+        (tally.rays, tally.non_finite)
     }
 
-    /// Pixel `i` of row `j`, its first sample's camera ray drawn.
-    fn pixel(&self, i: u32, j: u32) -> Pixel {
+    /// The next pixel of row `j` from `next` whose path goes on past its camera ray; pixels
+    /// whose every sample ends there (the sky's) are finished into `out` on the way. `None`
+    /// once the row has no more, or `stopped` says so.
+    fn start(
+        &self,
+        next: &mut std::ops::Range<u32>,
+        j: u32,
+        out: &mut [Color],
+        tally: &mut Tally,
+        stopped: &dyn Fn() -> bool,
+    ) -> Option<Pixel> {
+        for i in next.by_ref() {
+            if stopped() {
+                return None;
+            }
+            let (pixel, done) = self.pixel(i, j);
+            if !done {
+                return Some(pixel);
+            }
+            tally.finish(&pixel, out);
+        }
+        None
+    }
+
+    /// Pixel `i` of row `j`, traced past its first camera ray that hits something; true if
+    /// every sample was done before that.
+    fn pixel(&self, i: u32, j: u32) -> (Pixel, bool) {
         let index = u64::from(j) * u64::from(self.size.0) + u64::from(i);
         let mut pixel = Pixel {
             i,
@@ -129,28 +170,40 @@ impl<'a> Pairs<'a> {
             throughput: Color::ONE,
             depth: 0,
         };
-        self.aim(&mut pixel, j);
-        pixel
+        let done = self.aim(&mut pixel, j);
+        (pixel, done)
     }
 
     /// Starts the pixel's current sample: its point in the pixel and its ray through the lens,
-    /// drawn as `pixel_color` and the cover's sample draw them.
-    fn aim(&self, pixel: &mut Pixel, j: u32) {
-        let (du, dv) = self.sampling.offset(pixel.sample, &mut pixel.sampler.rng);
+    /// drawn as `pixel_color` and the cover's sample draw them, and that ray's hit found among
+    /// the spheres its tile's beam may meet. Goes on with the next sample while a camera ray
+    /// ends its path; true once the pixel's last sample is done.
+    fn aim(&self, pixel: &mut Pixel, j: u32) -> bool {
+        let met = self.tiles.of(pixel.i, j);
         let (nx, ny) = (f64::from(self.size.0), f64::from(self.size.1));
-        let (u, v) = ((f64::from(pixel.i) + du) / nx, (f64::from(j) + dv) / ny);
-        pixel.ray = self
-            .camera
-            .get_ray_through_lens(u, v, &mut pixel.sampler.rng);
-        pixel.throughput = Color::ONE;
-        pixel.depth = 0;
+        loop {
+            let (du, dv) = self.sampling.offset(pixel.sample, &mut pixel.sampler.rng);
+            let (u, v) = ((f64::from(pixel.i) + du) / nx, (f64::from(j) + dv) / ny);
+            pixel.ray = self
+                .camera
+                .get_ray_through_lens(u, v, &mut pixel.sampler.rng);
+            pixel.throughput = Color::ONE;
+            pixel.depth = 0;
+            let hit = self.world.hit_among(&pixel.ray, self.t_min, met);
+            let Some(color) = self.bounce(pixel, hit) else {
+                return false;
+            };
+            if self.finish_sample(pixel, color) {
+                return true;
+            }
+        }
     }
 
     /// One bounce of the pixel's path, given what its ray hit: a step of
-    /// [`Tracer::ray_color`]'s loop. True once the pixel's last sample is done.
-    fn advance(&self, pixel: &mut Pixel, hit: Option<HitRecord<'_, Material>>, j: u32) -> bool {
+    /// [`Tracer::ray_color`]'s loop. The colour the sample sees, once its path ends.
+    fn bounce(&self, pixel: &mut Pixel, hit: Option<HitRecord<'_, Material>>) -> Option<Color> {
         pixel.sampler.count_ray();
-        let seen = match hit {
+        match hit {
             None => Some(
                 pixel
                     .throughput
@@ -169,17 +222,23 @@ impl<'a> Pairs<'a> {
                     None
                 })
             }
-        };
-        let Some(color) = seen else {
-            return false;
-        };
+        }
+    }
+
+    /// Adds a finished sample's colour; true if it was the pixel's last.
+    fn finish_sample(&self, pixel: &mut Pixel, color: Color) -> bool {
         pixel.mean.add(color);
         pixel.sample += 1;
-        if pixel.sample == self.sampling.samples() {
-            return true;
-        }
-        self.aim(pixel, j);
-        false
+        pixel.sample == self.sampling.samples()
+    }
+
+    /// [`Pairs::bounce`], then the next sample if the path ended: true once the pixel's last
+    /// sample is done.
+    fn advance(&self, pixel: &mut Pixel, hit: Option<HitRecord<'_, Material>>, j: u32) -> bool {
+        let Some(color) = self.bounce(pixel, hit) else {
+            return false;
+        };
+        self.finish_sample(pixel, color) || self.aim(pixel, j)
     }
 }
 
