@@ -90,11 +90,11 @@ fn cover_camera_rays(bencher: Bencher, accel: &str) {
         }),
         _ => {
             // Gather every tile the rays fall in once, outside the timing.
-            count(&|&((i, j), _)| !tiles.of(i, j).is_empty());
+            count(&|&((i, j), _)| tiles.of(i, j).is_some());
             bench.bench_local(|| {
-                count(&|&((i, j), r)| {
-                    let among = black_box(&tiles).of(i, j);
-                    bvh.hit_among(&r, 0.001, among).is_some()
+                count(&|&((i, j), r)| match black_box(&tiles).of(i, j) {
+                    Some(among) => bvh.hit_among(&r, 0.001, among).is_some(),
+                    None => bvh.hit(&r, 0.001, f64::INFINITY).is_some(),
                 })
             });
         }

@@ -418,10 +418,11 @@ pub struct Met {
 }
 
 impl<M> Bvh<M> {
-    /// The spheres `beam` may meet, nearest first, for [`Bvh::hit_among`]: found by walking the
-    /// tree, a node's children tested by the balls around their boxes.
+    /// The spheres `beam` may meet, nearest first, for [`Bvh::hit_among`], found by walking the
+    /// tree, a node's children tested by the balls around their boxes; `None` once there are
+    /// more than `most` (then a ray of the beam is better off walking the tree).
     #[must_use]
-    pub fn met_by(&self, beam: &Beam) -> Vec<Met> {
+    pub fn met_by(&self, beam: &Beam, most: usize) -> Option<Vec<Met>> {
         let mut met = Vec::new();
         let mut todo = vec![self.root];
         while let Some(child) = todo.pop() {
@@ -431,6 +432,9 @@ impl<M> Bvh<M> {
                     if let Some(earliest) = beam.meets(s.center, s.radius) {
                         met.push(Met { earliest, sphere });
                     }
+                }
+                if met.len() > most {
+                    return None;
                 }
                 continue;
             }
@@ -449,7 +453,7 @@ impl<M> Bvh<M> {
                 .total_cmp(&b.earliest)
                 .then(a.sphere.cmp(&b.sphere))
         });
-        met
+        Some(met)
     }
 
     /// The hit [`Hittable::hit`] gives `ray` in `(t_min, ∞)`, for a ray that can meet no sphere
@@ -662,7 +666,9 @@ mod tests {
             );
             let s = (f64::from(i) / 60.0, f64::from(i + side) / 60.0);
             let t = (f64::from(j) / 40.0, f64::from(j + side) / 40.0);
-            let met = bvh.met_by(&Beam::through(&camera, s, t));
+            let met = bvh
+                .met_by(&Beam::through(&camera, s, t), usize::MAX)
+                .expect("no limit");
             met_at_all += met.len();
             assert!(met.windows(2).all(|w| w[0].earliest <= w[1].earliest));
             for _ in 0..50 {

@@ -189,7 +189,10 @@ impl<'a> Pairs<'a> {
                 .get_ray_through_lens(u, v, &mut pixel.sampler.rng);
             pixel.throughput = Color::ONE;
             pixel.depth = 0;
-            let hit = self.world.hit_among(&pixel.ray, self.t_min, met);
+            let hit = match met {
+                Some(met) => self.world.hit_among(&pixel.ray, self.t_min, met),
+                None => self.world.hit(&pixel.ray, self.t_min, f64::INFINITY),
+            };
             let Some(color) = self.bounce(pixel, hit) else {
                 return false;
             };

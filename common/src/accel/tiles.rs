@@ -11,9 +11,14 @@ use crate::accel::bvh::{Bvh, Met};
 use crate::book::camera::Camera;
 use std::sync::OnceLock;
 
-/// The side of a tile, in pixels: on the cover, a camera ray of a tile of 16 x 16 meets about
-/// three spheres' beams, and a row of 1200 pixels gathers 75 tiles.
+/// The side of a tile, in pixels: at the cover's 1200 x 800, a tile's camera rays may meet
+/// about three spheres, and a row of tiles is 75 tiles.
 pub const SIDE: u32 = 16;
+
+/// The most spheres a tile's camera rays test in turn; a tile whose beam may meet more (a
+/// small image's wide tiles, a crowded scene) has its rays walk the tree instead. A camera ray
+/// walks the cover's tree in about the time of 16 sphere tests.
+pub const MOST: usize = 16;
 
 /// The tiles of one image and the spheres their camera rays may meet.
 #[derive(Debug)]
@@ -25,11 +30,13 @@ pub struct Tiles<'a, M> {
     rows: Vec<OnceLock<Row>>,
 }
 
-/// One row of tiles: tile k's spheres are `met[starts[k]..starts[k + 1]]`.
+/// One row of tiles: tile k's spheres are `met[starts[k]..starts[k + 1]]`, unless `walk[k]`.
 #[derive(Debug)]
 struct Row {
     starts: Vec<u32>,
     met: Vec<Met>,
+    /// Whether tile k's beam may meet more than [`MOST`] spheres.
+    walk: Vec<bool>,
 }
 
 impl<'a, M> Tiles<'a, M> {
@@ -48,13 +55,14 @@ impl<'a, M> Tiles<'a, M> {
     }
 
     /// The spheres a camera ray through pixel (i, j) may meet (j counted from the bottom, as
-    /// the camera's t), nearest first, for [`Bvh::hit_among`]. Panics outside the image.
+    /// the camera's t), nearest first, for [`Bvh::hit_among`]; `None` where there are too many
+    /// and the ray should walk the tree. Panics outside the image.
     #[must_use]
-    pub fn of(&self, i: u32, j: u32) -> &[Met] {
+    pub fn of(&self, i: u32, j: u32) -> Option<&[Met]> {
         assert!(i < self.size.0, "pixel {i} of a row of {}", self.size.0);
         let row = self.rows[(j / SIDE) as usize].get_or_init(|| self.gather(j / SIDE));
         let k = (i / SIDE) as usize;
-        &row.met[row.starts[k] as usize..row.starts[k + 1] as usize]
+        (!row.walk[k]).then(|| &row.met[row.starts[k] as usize..row.starts[k + 1] as usize])
     }
 
     /// Row `r` of tiles: each tile's beam through the pixels' whole squares.
@@ -70,13 +78,94 @@ impl<'a, M> Tiles<'a, M> {
         let mut row = Row {
             starts: vec![0],
             met: Vec::new(),
+            walk: Vec::new(),
         };
         for c in 0..self.size.0.div_ceil(SIDE) {
             let beam = Beam::through(self.camera, span(c, self.size.0, nx), t);
-            row.met.extend(self.world.met_by(&beam));
+            let met = self.world.met_by(&beam, MOST);
+            row.walk.push(met.is_none());
+            row.met.extend(met.into_iter().flatten());
             row.starts
                 .push(u32::try_from(row.met.len()).expect("fewer than 2^32 spheres a row"));
         }
         row
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::book::hittable::{Hittable, HittableList};
+    use crate::book::random::{pixel_rng, uniform};
+    use crate::book::sphere::Sphere;
+    use crate::book::vec3::{Point3, Vec3};
+
+    #[test]
+    fn each_tile_lists_at_most_its_share_or_walks_and_finds_the_lists_hit() {
+        // A ground, a sparse field of small spheres in front and a crowded clump to the right.
+        let mut spheres = vec![Sphere::new(Point3::new(0.0, -1000.0, 0.0), 1000.0)];
+        for a in -6..6 {
+            for b in -6..6 {
+                let at = Point3::new(f64::from(a) * 1.5, 0.2, f64::from(b) * 1.5);
+                spheres.push(Sphere::new(at, 0.2));
+            }
+        }
+        for k in 0..200 {
+            let k = f64::from(k);
+            let at = Point3::new(2.0 + 0.01 * k, 0.5 + 0.003 * k, -3.0 + 0.01 * k);
+            spheres.push(Sphere::new(at, 0.3));
+        }
+        let list: HittableList<Sphere> = spheres.iter().copied().collect();
+        let bvh = Bvh::new(spheres);
+        let up = Vec3::new(0.0, 1.0, 0.0);
+        let camera = Camera::with_lens(
+            Point3::new(13.0, 2.0, 3.0),
+            Point3::ZERO,
+            up,
+            30.0,
+            1.5,
+            0.1,
+            10.0,
+        );
+        let size = (200, 133);
+        let tiles = Tiles::new(&bvh, &camera, size);
+        let mut rng = pixel_rng(4, 4);
+        let (mut listed, mut walked) = (0, 0);
+        for _ in 0..20_000 {
+            let (i, j) = (
+                (uniform(&mut rng) * 200.0) as u32,
+                (uniform(&mut rng) * 133.0) as u32,
+            );
+            let u = (f64::from(i) + uniform(&mut rng)) / 200.0;
+            let v = (f64::from(j) + uniform(&mut rng)) / 133.0;
+            let ray = camera.get_ray_through_lens(u, v, &mut rng);
+            let hit = match tiles.of(i, j) {
+                Some(met) => {
+                    assert!(met.len() <= MOST);
+                    listed += 1;
+                    bvh.hit_among(&ray, 0.001, met)
+                }
+                None => {
+                    walked += 1;
+                    bvh.hit(&ray, 0.001, f64::INFINITY)
+                }
+            };
+            let key = |h: Option<crate::book::hittable::HitRecord<'_, ()>>| {
+                h.map(|h| (h.t.to_bits(), h.p))
+            };
+            assert_eq!(key(hit), key(list.hit(&ray, 0.001, f64::INFINITY)));
+        }
+        // The sparse field's tiles list their spheres; the clump's walk the tree.
+        assert!(
+            listed > 10_000 && walked > 100,
+            "{listed} listed, {walked} walked"
+        );
+        // The same tile for every pixel in it, and only pixels in the image.
+        assert_eq!(
+            tiles.of(0, 0).map(<[Met]>::len),
+            tiles.of(SIDE - 1, SIDE - 1).map(<[Met]>::len)
+        );
+        let outside = std::panic::catch_unwind(|| tiles.of(200, 0).is_some());
+        assert!(outside.is_err());
     }
 }
