@@ -133,9 +133,9 @@ impl<'a> Pairs<'a> {
         (tally.rays, tally.non_finite)
     }
 
-    /// The next pixel of row `j` from `next` whose path goes on past its camera ray; pixels
-    /// whose every sample ends there (the sky's) are finished into `out` on the way. `None`
-    /// once the row has no more, or `stopped` says so.
+    /// The next pixel of row `j` from `next` with a ray for the tree to find the hit of; pixels
+    /// whose every sample ends at its camera ray (the sky's) are finished into `out` on the way.
+    /// `None` once the row has no more, or `stopped` says so.
     fn start(
         &self,
         next: &mut std::ops::Range<u32>,
@@ -157,7 +157,7 @@ impl<'a> Pairs<'a> {
         None
     }
 
-    /// Pixel `i` of row `j`, traced past its first camera ray that hits something; true if
+    /// Pixel `i` of row `j`, started ([`Pairs::aim`]) up to its first ray for the tree; true if
     /// every sample was done before that.
     fn pixel(&self, i: u32, j: u32) -> (Pixel, bool) {
         let index = u64::from(j) * u64::from(self.size.0) + u64::from(i);
@@ -177,7 +177,8 @@ impl<'a> Pairs<'a> {
     /// Starts the pixel's current sample: its point in the pixel and its ray through the lens,
     /// drawn as `pixel_color` and the cover's sample draw them, and that ray's hit found among
     /// the spheres its tile's beam may meet. Goes on with the next sample while a camera ray
-    /// ends its path; true once the pixel's last sample is done.
+    /// ends its path; true once the pixel's last sample is done. In a tile whose rays walk the
+    /// tree, the camera ray is left for the walk, as a bounce is.
     fn aim(&self, pixel: &mut Pixel, j: u32) -> bool {
         let met = self.tiles.of(pixel.i, j);
         let (nx, ny) = (f64::from(self.size.0), f64::from(self.size.1));
@@ -189,10 +190,10 @@ impl<'a> Pairs<'a> {
                 .get_ray_through_lens(u, v, &mut pixel.sampler.rng);
             pixel.throughput = Color::ONE;
             pixel.depth = 0;
-            let hit = match met {
-                Some(met) => self.world.hit_among(&pixel.ray, self.t_min, met),
-                None => self.world.hit(&pixel.ray, self.t_min, f64::INFINITY),
+            let Some(met) = met else {
+                return false;
             };
+            let hit = self.world.hit_among(&pixel.ray, self.t_min, met);
             let Some(color) = self.bounce(pixel, hit) else {
                 return false;
             };
