@@ -876,11 +876,25 @@ mod tests {
 
     #[test]
     fn empty_and_single() {
+        let key = |r: Option<HitRecord<'_, ()>>| r.map(|r| (r.t.to_bits(), r.p));
         let empty: Bvh<()> = Bvh::new(Vec::new());
         let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
         assert!(empty.is_empty() && empty.hit(&ray, 0.0, f64::INFINITY).is_none());
         let one = Bvh::new(vec![Sphere::new(Vec3::new(0.0, 0.0, -3.0), 1.0)]);
         assert_eq!(one.hit(&ray, 0.0, f64::INFINITY).unwrap().t, 2.0);
         assert!(one.hit(&ray, 0.0, 1.5).is_none());
+        // A beam meets nothing in the empty tree, and the one sphere straight ahead of the camera.
+        let camera = crate::book::camera::Camera::AXIS_ALIGNED;
+        let beam = Beam::through(&camera, (0.45, 0.55), (0.45, 0.55));
+        assert_eq!(empty.met_by(&beam, MAX_LEAF), Some(Vec::new()));
+        let met = one
+            .met_by(&beam, MAX_LEAF)
+            .expect("one sphere is within the limit");
+        assert_eq!(met.len(), 1);
+        assert_eq!(
+            key(one.hit_among(&ray, 0.0, &met)),
+            key(one.hit(&ray, 0.0, f64::INFINITY))
+        );
+        assert_eq!(one.met_by(&beam, 0), None);
     }
 }

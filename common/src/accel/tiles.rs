@@ -12,12 +12,13 @@ use crate::book::camera::Camera;
 use std::sync::OnceLock;
 
 /// The side of a tile, in pixels: at the cover's 1200 x 800, a tile's camera rays may meet
-/// about three spheres, and a row of tiles is 75 tiles.
+/// two or three spheres, and a row of tiles is 75 tiles.
 pub const SIDE: u32 = 16;
 
 /// The most spheres a tile's camera rays test in turn; a tile whose beam may meet more (a
 /// small image's wide tiles, a crowded scene) has its rays walk the tree instead. A camera ray
-/// walks the cover's tree in about the time of 16 sphere tests.
+/// walks the cover's tree in the time of about 13 sphere tests (251 ns against 19 ns in the
+/// hot-path benchmarks), and, nearest first, seldom tests a whole list.
 pub const MOST: usize = 16;
 
 /// The tiles of one image and the spheres their camera rays may meet.
