@@ -671,12 +671,21 @@ mod tests {
                 .expect("no limit");
             met_at_all += met.len();
             assert!(met.windows(2).all(|w| w[0].earliest <= w[1].earliest));
+            // Equally near spheres in the other order (each twin's second first): the tie rule,
+            // not the order, must give the hit to the first in the list.
+            let mut swapped = met.clone();
+            swapped.sort_by(|a, b| {
+                a.earliest
+                    .total_cmp(&b.earliest)
+                    .then(b.sphere.cmp(&a.sphere))
+            });
             for _ in 0..50 {
                 let u = s.0 + (s.1 - s.0) * uniform(&mut rng);
                 let v = t.0 + (t.1 - t.0) * uniform(&mut rng);
                 let ray = camera.get_ray_through_lens(u, v, &mut rng);
                 let among = bvh.hit_among(&ray, 0.001, &met);
                 assert_eq!(key(among), key(list.hit(&ray, 0.001, f64::INFINITY)));
+                assert_eq!(key(bvh.hit_among(&ray, 0.001, &swapped)), key(among));
                 tested += 1;
                 hits += usize::from(among.is_some());
             }
