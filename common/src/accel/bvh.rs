@@ -204,6 +204,14 @@ fn next_up(t: f64) -> f64 {
     }
 }
 
+/// Whether a hit at `t` on the list's sphere `index` wins over the best so far, `best` at
+/// `closest`: it is nearer, or as near and earlier in the list. The list's tie rule, for
+/// spheres tested in another order than the list's.
+#[inline(always)]
+fn wins<S>(t: f64, index: u32, closest: f64, best: Option<(u32, S)>) -> bool {
+    t < closest || best.is_some_and(|(b, _)| t == closest && index < b)
+}
+
 impl<M> Hittable for Bvh<M> {
     type Material = M;
 
@@ -355,11 +363,7 @@ impl<M> Bvh<M> {
                 let Some(t) = sphere.nearest_root(walk.ray, walk.t_min, limit) else {
                     continue;
                 };
-                let wins = t < walk.closest
-                    || walk
-                        .best
-                        .is_some_and(|(b, _)| t == walk.closest && index < b);
-                if wins {
+                if wins(t, index, walk.closest, walk.best) {
                     walk.closest = t;
                     walk.best = Some((index, sphere));
                 }
@@ -440,10 +444,11 @@ impl<M> Bvh<M> {
             }
             let node = &self.nodes[child.first as usize];
             for k in 0..WIDTH {
-                let [lo, hi] = node.bounds.map(|b| Vec3::new(b[0][k], b[1][k], b[2][k]));
+                let [min, max] = node.bounds.map(|b| Vec3::new(b[0][k], b[1][k], b[2][k]));
+                let bounds = Aabb { min, max };
                 // An unused slot's box is empty, its minimum above its maximum.
-                let ball = (0.5 * (lo + hi), 0.5 * (hi - lo).length());
-                if lo.x <= hi.x && beam.meets(ball.0, ball.1).is_some() {
+                let half_diagonal = 0.5 * (max - min).length();
+                if min.x <= max.x && beam.meets(bounds.centroid(), half_diagonal).is_some() {
                     todo.push(node.children[k]);
                 }
             }
@@ -473,7 +478,7 @@ impl<M> Bvh<M> {
             let Some(t) = sphere.nearest_root(ray, t_min, next_up(closest)) else {
                 continue;
             };
-            if t < closest || best.is_some_and(|(b, _)| t == closest && *index < b) {
+            if wins(t, *index, closest, best) {
                 closest = t;
                 best = Some((*index, sphere));
             }
