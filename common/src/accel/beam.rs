@@ -37,20 +37,16 @@ impl Beam {
     /// `t.0..=t.1`, starting anywhere on its lens.
     #[must_use]
     pub fn through(camera: &Camera, s: (f64, f64), t: (f64, f64)) -> Beam {
-        let point =
-            |s: f64, t: f64| camera.lower_left_corner + s * camera.horizontal + t * camera.vertical;
+        // The image point (s, t), from the lens's centre: the pinhole ray's direction.
+        let point = |s: f64, t: f64| camera.get_ray(s, t).direction;
         let corners = [(s.0, t.0), (s.1, t.1), (s.0, t.1), (s.1, t.0)].map(|(s, t)| point(s, t));
-        let centre = point(0.5 * (s.0 + s.1), 0.5 * (t.0 + t.1));
+        let to_centre = point(0.5 * (s.0 + s.1), 0.5 * (t.0 + t.1));
         // Half the longer diagonal: the rectangle's sides need not be square to each other.
         let half = 0.5
             * (corners[1] - corners[0])
                 .length()
                 .max((corners[3] - corners[2]).length());
-        let farthest = corners
-            .map(|c| (c - camera.origin).length())
-            .into_iter()
-            .fold(0.0, f64::max);
-        let to_centre = centre - camera.origin;
+        let farthest = corners.map(Vec3::length).into_iter().fold(0.0, f64::max);
         let length = to_centre.length();
         let lens = camera.lens_radius.abs();
         Beam {
