@@ -264,10 +264,11 @@ impl<M> Bvh<M> {
     /// [`Bvh::traverse`] compiled for AVX2 and FMA, which tests a node's four boxes in one
     /// instruction per step instead of two, each face with a fused multiply-add.
     ///
-    /// The program is built for every x86-64 processor, so the compiler may otherwise only use
-    /// 128-bit SSE2 (where a fused multiply-add would be a slow library call). The boxes only
-    /// cull; the spheres' own tests, the same IEEE operations on both builds (Rust fuses nothing
-    /// unasked), decide the hit, so both return the list's (the unit test
+    /// `.cargo/config.toml` builds for the host's processor, but a build for every x86-64 one
+    /// (`RUSTFLAGS` overriding it) may otherwise only use 128-bit SSE2, where a fused
+    /// multiply-add would be a slow library call; so the walk picks this at run time. The boxes
+    /// only cull; the spheres' own tests, the same IEEE operations on both builds (Rust fuses
+    /// nothing unasked), decide the hit, so both return the list's (the unit test
     /// `the_tree_finds_exactly_the_lists_hit` runs both against the list).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
