@@ -1,6 +1,8 @@
 //! `cargo run --release -p weekend-bench --bin figures`: the closing figures. The cover at the
 //! book's settings (wall and CPU time, rays, Mrays/s), the speed-up from 1 to 2 threads and the
-//! cost of ten times the spheres, each pair measured side by side, interleaved, five times.
+//! cost of ten times the spheres, each pair measured side by side, interleaved, five times, with
+//! each side's least CPU time (two threads spending more of it on the same rays is a host whose
+//! cores slow while both are busy, not work split unevenly).
 //! First, in the same run, the book's algorithm in C++ on the same cover
 //! (`tests/reference/book_ch07_11.cc`, one thread, compiled here with `$CXX -O3 -march=native`
 //! as the book's program was measured), so the ratio to it is measured, not quoted.
@@ -220,7 +222,8 @@ fn main() {
         ("testing only the sphere hit", straight),
         ("with every hit handed over", free),
     ] {
-        // Two threads do about twice one thread's work (measured below: 1.97-2.02x).
+        // Two threads do about twice one thread's work (measured below; 1.78-2.02x in the lab notes'
+        // runs, the low ones where the host slowed both cores).
         println!(
             "  {name:<28} {seconds:.3} s, {:>3.0} % of the BVH's: {:.1}x the C++ program, \
              {:.1}x doubled for 2 threads",
@@ -244,11 +247,13 @@ fn main() {
     let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
         println!("\n{label}:");
         let mut best = [f64::INFINITY; 2];
+        let mut least_cpu = [f64::INFINITY; 2];
         for run in 1..=5 {
             for (k, (name, grid, s)) in [&a, &b].into_iter().enumerate() {
                 let (r, cpu) = timed(*grid, Accel::Bvh, s);
                 let wall = r.stats.elapsed.as_secs_f64();
                 best[k] = best[k].min(wall);
+                least_cpu[k] = least_cpu[k].min(cpu);
                 println!(
                     "  run {run} {name:<22} {wall:.3} s wall, {cpu:.2} s CPU, {} rays",
                     r.stats.rays
@@ -260,6 +265,14 @@ fn main() {
             best[0],
             best[1],
             best[0] / best[1]
+        );
+        // For the threads: the same rays taking more CPU time on two means each core ran
+        // slower while both were busy (the host), not that the work was split unevenly.
+        println!(
+            "  least CPU time: {:.2} s and {:.2} s, the second {:.2}x the first",
+            least_cpu[0],
+            least_cpu[1],
+            least_cpu[1] / least_cpu[0]
         );
     };
     let mid = RenderSettings::new(600, 400).jittered(4);
