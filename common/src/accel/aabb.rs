@@ -1,5 +1,5 @@
 //! Chapter 12 (beyond the book): axis-aligned bounding boxes, which a bounding volume hierarchy
-//! builds from and tests (four at a time, in `bvh`) before it tests the spheres inside.
+//! builds from and tests (eight at a time, in `bvh`) before it tests the spheres inside.
 
 use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;

@@ -8,15 +8,17 @@
 //! the heuristic sees the cost and hangs the ground alone under the root. A full sweep is
 //! O(n log² n), a few milliseconds for thousands of spheres, so binning buys nothing here.
 //!
-//! The binary tree is then widened to four children a node (`build::widen`): the traversal
-//! tests a node's four boxes at once, with four-lane vector instructions, and a ray walks half
-//! as many levels. On the cover this is about 1.6 times as fast as the binary tree it came from.
+//! The binary tree is then widened to eight children a node (`build::widen`), their boxes stored
+//! in `f32` (`node`): the traversal tests a node's eight boxes at once, with eight-lane vector
+//! instructions, and a ray walks a third as many levels. Four `f64` children a node made the
+//! cover about 1.6 times as fast as the binary tree; eight `f32` ones are 3–4 % faster still.
 //!
 //! The hierarchy returns exactly the hit the plain list returns: the nearest, and at equal t
 //! the sphere that comes first in the list (the list keeps the first of equal hits because it
 //! only accepts hits strictly nearer than the best so far).
 
 mod build;
+mod node;
 
 use crate::accel::aabb::{Aabb, RayInverse};
 use crate::accel::beam::Beam;
@@ -24,8 +26,10 @@ use crate::accel::behind::behind;
 use crate::book::hittable::{HitRecord, Hittable, HittableList};
 use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;
-use crate::book::vec3::Vec3;
 use build::{Item, build, widen};
+#[cfg(target_arch = "x86_64")]
+use node::{Narrow, up};
+use node::{Node, WIDTH};
 
 /// The most spheres a leaf may hold.
 const MAX_LEAF: usize = 4;
@@ -34,8 +38,6 @@ const TRAVERSAL_COST: f64 = 1.0;
 /// Below this depth every node is a leaf, so a degenerate scene cannot make the build recurse
 /// without end.
 const MAX_DEPTH: usize = 32;
-/// How many children a node of the traversed tree has.
-const WIDTH: usize = 4;
 
 /// A reference to a subtree: a leaf's range of spheres, or an inner node.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,64 +66,6 @@ impl Child {
     #[inline(always)]
     fn is_leaf(self) -> bool {
         self.count != Child::INNER
-    }
-}
-
-/// A node of the traversed tree: the boxes of up to four children side by side, laid out by face
-/// and then by child, so one pass of vector instructions tests all four.
-#[derive(Clone, Copy, Debug)]
-#[repr(align(32))]
-struct Node {
-    /// `bounds[0][axis][k]` is child k's minimum along `axis`, `bounds[1][axis][k]` its maximum.
-    bounds: [[[f64; WIDTH]; 3]; 2],
-    children: [Child; WIDTH],
-}
-
-impl Node {
-    /// A node whose slots are all unused: empty boxes, which every ray misses.
-    const EMPTY: Node = Node {
-        bounds: [[[f64::INFINITY; WIDTH]; 3], [[f64::NEG_INFINITY; WIDTH]; 3]],
-        children: [Child::NONE; WIDTH],
-    };
-
-    /// Where the ray enters each child's box within `(t_min, t_max)`; a miss is +∞.
-    ///
-    /// The slab test. A zero direction component gives ±∞ bounds, or NaN when the origin lies
-    /// on a face's plane; a NaN bound is ignored, so that bound then does not cull, which errs
-    /// on the side of testing the spheres inside.
-    ///
-    /// `FUSED` computes a face's t as one fused multiply-add, face·(1/d) − origin·(1/d), a step
-    /// shorter than (face − origin)·(1/d) on the chain from one node to the next. It rounds
-    /// differently, by far less than a box's pad, so no sphere's hit is lost; and a slab the ray
-    /// runs parallel to gives ∞ − ∞ = NaN, so it does not cull, where the other form does.
-    #[inline(always)]
-    fn entries<const FUSED: bool>(&self, ray: &RayInverse, t_min: f64, t_max: f64) -> [f64; WIDTH] {
-        let mut t0 = [t_min; WIDTH];
-        let mut t1 = [t_max; WIDTH];
-        for axis in 0..3 {
-            let (o, inv, oi) = (
-                ray.origin[axis],
-                ray.inv_direction[axis],
-                ray.scaled_origin[axis],
-            );
-            // The near face first, by the direction's sign, picked by index, not by a branch.
-            let negative = ray.negative[axis];
-            let lo = &self.bounds[usize::from(negative)][axis];
-            let hi = &self.bounds[usize::from(!negative)][axis];
-            for k in 0..WIDTH {
-                let (near, far) = if FUSED {
-                    (lo[k].mul_add(inv, -oi), hi[k].mul_add(inv, -oi))
-                } else {
-                    ((lo[k] - o) * inv, (hi[k] - o) * inv)
-                };
-                // Ordered by the direction's sign, not by min/max, so a NaN bound stays NaN: these
-                // comparisons are false for it, so it is dropped, and they compile to one
-                // maxpd/minpd each (f64::max's NaN rules cost several instructions).
-                t0[k] = if near > t0[k] { near } else { t0[k] };
-                t1[k] = if far < t1[k] { far } else { t1[k] };
-            }
-        }
-        std::array::from_fn(|k| if t0[k] <= t1[k] { t0[k] } else { f64::INFINITY })
     }
 }
 
@@ -236,18 +180,21 @@ impl<M> Bvh<M> {
             return None;
         }
         // No test of the whole tree's box: the root node tests its children's boxes anyway.
-        let traversal = RayInverse::new(ray);
         DEFERRED.with_borrow_mut(|[stack, _]| {
             stack.clear();
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                // SAFETY: the processor has just been seen to support AVX2 and FMA.
+            if let Some(narrow) = Narrow::new(ray, t_min) {
+                let mut walk = Walk::new(self.root, ray, narrow, t_min, t_max, stack);
+                // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
                 #[allow(unsafe_code)]
-                return unsafe { self.traverse_avx2(ray, &traversal, t_min, t_max, stack) };
+                unsafe {
+                    self.walk_narrow(&mut walk);
+                }
+                return walk.hit();
             }
-            self.traverse::<false>(ray, &traversal, t_min, t_max, stack)
+            let mut walk = Walk::new(self.root, ray, RayInverse::new(ray), t_min, t_max, stack);
+            while self.step(&mut walk) {}
+            walk.hit()
         })
     }
 }
@@ -256,54 +203,38 @@ thread_local! {
     /// Each thread's stacks of deferred subtrees, kept from ray to ray: no allocation per ray once
     /// they have grown, and nothing to clear but their lengths. A ray walked alone uses the
     /// first; two walked in turn ([`Bvh::hit_pair`]) use both.
-    static DEFERRED: std::cell::RefCell<[Vec<(f64, Child)>; 2]> =
+    static DEFERRED: std::cell::RefCell<[Vec<(f32, Child)>; 2]> =
         const { std::cell::RefCell::new([Vec::new(), Vec::new()]) };
 }
 
-impl<M> Bvh<M> {
-    /// [`Bvh::traverse`] compiled for AVX2 and FMA, which tests a node's four boxes in one
-    /// instruction per step instead of two, each face with a fused multiply-add.
-    ///
-    /// `.cargo/config.toml` builds for the host's processor, but a build for every x86-64 one
-    /// (`RUSTFLAGS` overriding it) may otherwise only use 128-bit SSE2, where a fused
-    /// multiply-add would be a slow library call; so the walk picks this at run time. The boxes
-    /// only cull; the spheres' own tests, the same IEEE operations on both builds (Rust fuses
-    /// nothing unasked), decide the hit, so both return the list's (the unit test
-    /// `the_tree_finds_exactly_the_lists_hit` runs both against the list).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn traverse_avx2(
-        &self,
-        ray: &Ray,
-        traversal: &RayInverse,
-        t_min: f64,
-        t_max: f64,
-        stack: &mut Vec<(f64, Child)>,
-    ) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
-        self.traverse::<true>(ray, traversal, t_min, t_max, stack)
-    }
+/// A ray set up for a node's box test: in `f64` ([`RayInverse`], any ray on any processor) or
+/// in `f32` ([`Narrow`]).
+trait Slabs: Copy {
+    /// Which of `node`'s children the ray meets within `(t_min, closest)`, as bits, and where
+    /// it enters each, rounded down.
+    fn enter(&self, node: &Node, t_min: f64, closest: f64) -> (u32, [f32; WIDTH]);
+}
 
-    /// The nearest hit in `(t_min, t_max)` and the sphere it is on, walking the tree with
-    /// `stack` (empty) for the subtrees deferred, each with where the ray enters it.
+impl Slabs for RayInverse {
     #[inline(always)]
-    fn traverse<'w, const FUSED: bool>(
-        &'w self,
-        ray: &Ray,
-        traversal: &RayInverse,
-        t_min: f64,
-        t_max: f64,
-        stack: &mut Vec<(f64, Child)>,
-    ) -> Option<(&'w Sphere<M>, HitRecord<'w, M>)> {
-        let mut walk = Walk::new(self.root, ray, *traversal, t_min, t_max, stack);
-        while self.step::<FUSED>(&mut walk) {}
-        walk.hit()
+    fn enter(&self, node: &Node, t_min: f64, closest: f64) -> (u32, [f32; WIDTH]) {
+        node.enter(self, t_min, closest)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Slabs for Narrow {
+    #[inline(always)]
+    fn enter(&self, node: &Node, _: f64, closest: f64) -> (u32, [f32; WIDTH]) {
+        node.enter_narrow(self, up(closest))
     }
 }
 
 /// One ray's walk through the tree, a node or a leaf a step, so two walks can take turns.
-struct Walk<'w, 'r, M> {
+struct Walk<'w, 'r, M, S> {
     ray: &'r Ray,
-    inverse: RayInverse,
+    /// The ray set up for the box tests.
+    slabs: S,
     t_min: f64,
     /// The nearest hit's t so far (at first the interval's end).
     closest: f64,
@@ -312,24 +243,24 @@ struct Walk<'w, 'r, M> {
     best: Option<(u32, &'w Sphere<M>)>,
     /// The node or leaf the next step visits.
     child: Child,
-    /// The subtrees deferred, each with where the ray enters it.
-    stack: &'r mut Vec<(f64, Child)>,
+    /// The subtrees deferred, each with where the ray enters it (rounded down).
+    stack: &'r mut Vec<(f32, Child)>,
 }
 
-impl<'w, 'r, M> Walk<'w, 'r, M> {
+impl<'w, 'r, M, S: Slabs> Walk<'w, 'r, M, S> {
     /// A walk from `root` for `ray` in `(t_min, t_max)`, deferring subtrees on `stack` (empty).
     #[inline(always)]
     fn new(
         root: Child,
         ray: &'r Ray,
-        inverse: RayInverse,
+        slabs: S,
         t_min: f64,
         t_max: f64,
-        stack: &'r mut Vec<(f64, Child)>,
+        stack: &'r mut Vec<(f32, Child)>,
     ) -> Self {
         Walk {
             ray,
-            inverse,
+            slabs,
             t_min,
             closest: t_max,
             best: None,
@@ -349,69 +280,100 @@ impl<'w, 'r, M> Walk<'w, 'r, M> {
 impl<M> Bvh<M> {
     /// One step of `walk`: its leaf's spheres, or its node's boxes. False once nothing is left.
     #[inline(always)]
-    fn step<'w, const FUSED: bool>(&'w self, walk: &mut Walk<'w, '_, M>) -> bool {
+    fn step<'w, S: Slabs>(&'w self, walk: &mut Walk<'w, '_, M, S>) -> bool {
         let child = walk.child;
         if child.is_leaf() {
-            let leaf = child.first as usize..(child.first + child.count) as usize;
-            for (sphere, index) in &self.spheres[leaf] {
-                let index = *index;
-                // Most misses are the sphere the ray has just left: skip their full test.
-                if behind(sphere, walk.ray, walk.t_min) {
-                    continue;
-                }
-                // Also take a hit at exactly the best t, to apply the list's tie rule.
-                let limit = next_up(walk.closest);
-                let Some(t) = sphere.nearest_root(walk.ray, walk.t_min, limit) else {
-                    continue;
-                };
-                if wins(t, index, walk.closest, walk.best) {
-                    walk.closest = t;
-                    walk.best = Some((index, sphere));
-                }
-            }
+            self.leaf(walk, child);
         } else {
             let node = &self.nodes[child.first as usize];
-            let t = node.entries::<FUSED>(&walk.inverse, walk.t_min, walk.closest);
-            let hit = (0..WIDTH).fold(0u32, |m, k| m | u32::from(t[k] < f64::INFINITY) << k);
-            // Most nodes let the ray into one or two children: handle those without a sort.
-            // (Bit tricks, not `count_ones`: x86-64's baseline has no popcount instruction.)
-            let rest = hit & hit.wrapping_sub(1);
-            if hit != 0 && rest == 0 {
-                walk.child = node.children[hit.trailing_zeros() as usize];
-                return true;
-            }
-            if hit != 0 && rest & rest.wrapping_sub(1) == 0 {
-                let (a, b) = (
-                    hit.trailing_zeros() as usize,
-                    31 - hit.leading_zeros() as usize,
-                );
-                // Nearer child first: its hits shrink `closest` and may cull the other.
-                let (near, far) = if t[b] < t[a] { (b, a) } else { (a, b) };
-                walk.stack.push((t[far], node.children[far]));
-                walk.child = node.children[near];
-                return true;
-            }
-            // Three or four: push them farthest first (an insertion sort of at most four), so
-            // the nearest is resumed first.
-            let bottom = walk.stack.len();
-            for k in (0..WIDTH).filter(|&k| hit & 1 << k != 0) {
-                walk.stack.push((t[k], node.children[k]));
-                let mut at = walk.stack.len() - 1;
-                while at > bottom && walk.stack[at - 1].0 < t[k] {
-                    walk.stack.swap(at, at - 1);
-                    at -= 1;
-                }
-            }
-        }
-        // Resume the nearest deferred subtree that can still hold a nearer hit.
-        while let Some((entry, deferred)) = walk.stack.pop() {
-            if entry <= walk.closest {
-                walk.child = deferred;
+            let (hit, t) = walk.slabs.enter(node, walk.t_min, walk.closest);
+            if descend(walk, node, hit, &t) {
                 return true;
             }
         }
-        false
+        resume(walk)
     }
+
+    /// A walk to its end in `f32`, compiled for AVX2 and FMA so that `Node::enter_narrow`'s
+    /// arithmetic is inlined into it as vector instructions.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn walk_narrow<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
+        while self.step(walk) {}
+    }
+
+    /// A leaf's spheres tested against the best so far.
+    #[inline(always)]
+    fn leaf<'w, S>(&'w self, walk: &mut Walk<'w, '_, M, S>, child: Child) {
+        let leaf = child.first as usize..(child.first + child.count) as usize;
+        for (sphere, index) in &self.spheres[leaf] {
+            let index = *index;
+            // Most misses are the sphere the ray has just left: skip their full test.
+            if behind(sphere, walk.ray, walk.t_min) {
+                continue;
+            }
+            // Also take a hit at exactly the best t, to apply the list's tie rule.
+            let limit = next_up(walk.closest);
+            let Some(t) = sphere.nearest_root(walk.ray, walk.t_min, limit) else {
+                continue;
+            };
+            if wins(t, index, walk.closest, walk.best) {
+                walk.closest = t;
+                walk.best = Some((index, sphere));
+            }
+        }
+    }
+}
+
+/// Goes on into the children of `node` whose boxes the ray meets (the bits of `hit`, entered
+/// at `t`): true if the walk has its next child, false if it must resume a deferred one.
+#[inline(always)]
+fn descend<M, S>(walk: &mut Walk<'_, '_, M, S>, node: &Node, hit: u32, t: &[f32; WIDTH]) -> bool {
+    // Most nodes let the ray into one or two children: handle those without a sort.
+    // (Bit tricks, not `count_ones`: x86-64's baseline has no popcount instruction.)
+    let rest = hit & hit.wrapping_sub(1);
+    if hit != 0 && rest == 0 {
+        walk.child = node.children[hit.trailing_zeros() as usize];
+        return true;
+    }
+    if hit != 0 && rest & rest.wrapping_sub(1) == 0 {
+        let (a, b) = (
+            hit.trailing_zeros() as usize,
+            31 - hit.leading_zeros() as usize,
+        );
+        // Nearer child first: its hits shrink `closest` and may cull the other.
+        let (near, far) = if t[b] < t[a] { (b, a) } else { (a, b) };
+        walk.stack.push((t[far], node.children[far]));
+        walk.child = node.children[near];
+        return true;
+    }
+    // Three or more: push them farthest first (an insertion sort), so the nearest is resumed
+    // first.
+    let bottom = walk.stack.len();
+    let mut left = hit;
+    while left != 0 {
+        let k = left.trailing_zeros() as usize;
+        left &= left - 1;
+        walk.stack.push((t[k], node.children[k]));
+        let mut at = walk.stack.len() - 1;
+        while at > bottom && walk.stack[at - 1].0 < t[k] {
+            walk.stack.swap(at, at - 1);
+            at -= 1;
+        }
+    }
+    false
+}
+
+/// Resumes the nearest deferred subtree that can still hold a nearer hit; false if none is left.
+#[inline(always)]
+fn resume<M, S>(walk: &mut Walk<'_, '_, M, S>) -> bool {
+    while let Some((entry, deferred)) = walk.stack.pop() {
+        if f64::from(entry) <= walk.closest {
+            walk.child = deferred;
+            return true;
+        }
+    }
+    false
 }
 
 /// A sphere a beam may meet ([`Bvh::met_by`]): where it is in the tree, and the least ray
@@ -445,11 +407,11 @@ impl<M> Bvh<M> {
             }
             let node = &self.nodes[child.first as usize];
             for k in 0..WIDTH {
-                let [min, max] = node.bounds.map(|b| Vec3::new(b[0][k], b[1][k], b[2][k]));
-                let bounds = Aabb { min, max };
-                // An unused slot's box is empty, its minimum above its maximum.
-                let half_diagonal = 0.5 * (max - min).length();
-                if min.x <= max.x && beam.meets(bounds.centroid(), half_diagonal).is_some() {
+                // An unused slot has no box; a used one's is padded, so the ball around it holds
+                // every sphere of the subtree.
+                let Some(bounds) = node.slot(k) else { continue };
+                let half_diagonal = 0.5 * (bounds.max - bounds.min).length();
+                if beam.meets(bounds.centroid(), half_diagonal).is_some() {
                     todo.push(node.children[k]);
                 }
             }
@@ -500,64 +462,91 @@ impl<M> Bvh<M> {
             return [None, None];
         }
         DEFERRED.with_borrow_mut(|stacks| {
-            let [a, b] = stacks;
-            a.clear();
-            b.clear();
+            let [sa, sb] = stacks;
+            sa.clear();
+            sb.clear();
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                // SAFETY: the processor has just been seen to support AVX2 and FMA.
+            if let [Some(na), Some(nb)] = rays.map(|r| Narrow::new(r, t_min)) {
+                let mut a = Walk::new(self.root, rays[0], na, t_min, f64::INFINITY, sa);
+                let mut b = Walk::new(self.root, rays[1], nb, t_min, f64::INFINITY, sb);
+                // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
                 #[allow(unsafe_code)]
-                return unsafe { self.pair_avx2(rays, t_min, [a, b]) };
+                unsafe {
+                    self.pair_narrow(&mut a, &mut b);
+                }
+                return [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)];
             }
-            self.pair::<false>(rays, t_min, [a, b])
+            let [ia, ib] = rays.map(RayInverse::new);
+            let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
+            let mut b = Walk::new(self.root, rays[1], ib, t_min, f64::INFINITY, sb);
+            self.pair(&mut a, &mut b);
+            [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
         })
     }
 
-    /// [`Bvh::pair`] compiled for AVX2 and FMA, as [`Bvh::traverse_avx2`] is.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn pair_avx2<'w>(
-        &'w self,
-        rays: [&Ray; 2],
-        t_min: f64,
-        stacks: [&mut Vec<(f64, Child)>; 2],
-    ) -> [Option<HitRecord<'w, M>>; 2] {
-        self.pair::<true>(rays, t_min, stacks)
-    }
-
     /// The two walks of [`Bvh::hit_pair`], a step each in turn while both go on.
-    #[inline(always)]
-    fn pair<'w, const FUSED: bool>(
-        &'w self,
-        rays: [&Ray; 2],
-        t_min: f64,
-        stacks: [&mut Vec<(f64, Child)>; 2],
-    ) -> [Option<HitRecord<'w, M>>; 2] {
-        let [sa, sb] = stacks;
-        let walk = |ray, stack| {
-            Walk::new(
-                self.root,
-                ray,
-                RayInverse::new(ray),
-                t_min,
-                f64::INFINITY,
-                stack,
-            )
-        };
-        let (mut a, mut b) = (walk(rays[0], sa), walk(rays[1], sb));
+    // Not inlined: the f64 walks are the rare case, and inlined they make the f32 walks slower.
+    #[inline(never)]
+    fn pair<'w, S: Slabs>(&'w self, a: &mut Walk<'w, '_, M, S>, b: &mut Walk<'w, '_, M, S>) {
         let (mut on_a, mut on_b) = (true, true);
         while on_a && on_b {
-            on_a = self.step::<FUSED>(&mut a);
-            on_b = self.step::<FUSED>(&mut b);
+            on_a = self.step(a);
+            on_b = self.step(b);
         }
         while on_a {
-            on_a = self.step::<FUSED>(&mut a);
+            on_a = self.step(a);
         }
         while on_b {
-            on_b = self.step::<FUSED>(&mut b);
+            on_b = self.step(b);
         }
+    }
+
+    /// [`Bvh::pair`] in `f32`, compiled as [`Bvh::walk_narrow`] is.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
+        self.pair(a, b);
+    }
+}
+
+#[cfg(test)]
+impl<M> Bvh<M> {
+    /// The walk with every box tested in `f64`, whatever the processor: what `hit` does where
+    /// the `f32` test may not run.
+    fn portable(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
+        let mut stack = Vec::new();
+        let mut walk = Walk::new(
+            self.root,
+            ray,
+            RayInverse::new(ray),
+            t_min,
+            t_max,
+            &mut stack,
+        );
+        while self.step(&mut walk) {}
+        walk.hit().map(|(_, rec)| rec)
+    }
+
+    /// [`Bvh::hit_pair`] with every box tested in `f64`.
+    fn portable_pair(&self, rays: [&Ray; 2], t_min: f64) -> [Option<HitRecord<'_, M>>; 2] {
+        let (mut sa, mut sb) = (Vec::new(), Vec::new());
+        let mut a = Walk::new(
+            self.root,
+            rays[0],
+            RayInverse::new(rays[0]),
+            t_min,
+            f64::INFINITY,
+            &mut sa,
+        );
+        let mut b = Walk::new(
+            self.root,
+            rays[1],
+            RayInverse::new(rays[1]),
+            t_min,
+            f64::INFINITY,
+            &mut sb,
+        );
+        self.pair(&mut a, &mut b);
         [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
     }
 }
@@ -609,16 +598,8 @@ mod tests {
                 list.hit(&ray, 0.001, f64::INFINITY),
                 bvh.hit(&ray, 0.001, f64::INFINITY),
             );
-            // `hit` runs the AVX2 build where the processor has it; the portable one must agree.
-            let portable = bvh
-                .traverse::<false>(
-                    &ray,
-                    &RayInverse::new(&ray),
-                    0.001,
-                    f64::INFINITY,
-                    &mut Vec::new(),
-                )
-                .map(|(_, rec)| rec);
+            // `hit` tests the boxes in `f32` where the processor can; in `f64` it must agree.
+            let portable = bvh.portable(&ray, 0.001, f64::INFINITY);
             let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
             assert_eq!(key(&portable), key(&b));
             assert_eq!(a.is_some(), b.is_some());
@@ -726,10 +707,8 @@ mod tests {
             ];
             let expected = alone.map(key);
             assert_eq!(bvh.hit_pair([&a, &b], 0.001).map(key), expected);
-            // `hit_pair` runs the AVX2 build where the processor has it; the portable one too.
-            let (mut sa, mut sb) = (Vec::new(), Vec::new());
-            let portable = bvh.pair::<false>([&a, &b], 0.001, [&mut sa, &mut sb]);
-            assert_eq!(portable.map(key), expected);
+            // `hit_pair` tests the boxes in `f32` where the processor can; in `f64` too.
+            assert_eq!(bvh.portable_pair([&a, &b], 0.001).map(key), expected);
             hits += expected.iter().filter(|e| e.is_some()).count();
             one_of_two += usize::from(expected[0].is_some() != expected[1].is_some());
         }
@@ -751,15 +730,7 @@ mod tests {
         ray: &Ray,
     ) -> [Option<(u64, u32)>; 3] {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
-        let portable = bvh
-            .traverse::<false>(
-                ray,
-                &RayInverse::new(ray),
-                0.001,
-                f64::INFINITY,
-                &mut Vec::new(),
-            )
-            .map(|(_, rec)| rec);
+        let portable = bvh.portable(ray, 0.001, f64::INFINITY);
         [
             key(list.hit(ray, 0.001, f64::INFINITY)),
             key(bvh.hit(ray, 0.001, f64::INFINITY)),
@@ -807,14 +778,10 @@ mod tests {
         // Built by hand so the later twin sits in the leaf visited first: a tie the build's
         // ordering would otherwise hide.
         let twin = |material| Sphere::with_material(Vec3::new(0.0, 0.0, -3.0), 1.0, material);
-        let (lo, hi) = Aabb::around(&twin(0)).corners();
+        let bounds = Aabb::around(&twin(0));
         let mut node = Node::EMPTY;
-        for axis in 0..3 {
-            node.bounds[0][axis][..2].fill(lo[axis]);
-            node.bounds[1][axis][..2].fill(hi[axis]);
-        }
-        node.children[..2]
-            .copy_from_slice(&[Child { first: 0, count: 1 }, Child { first: 1, count: 1 }]);
+        node.set(0, Child { first: 0, count: 1 }, &bounds);
+        node.set(1, Child { first: 1, count: 1 }, &bounds);
         let bvh = Bvh {
             nodes: vec![node],
             root: Child::inner(0),
@@ -825,26 +792,43 @@ mod tests {
         assert_eq!((rec.t, *rec.material), (2.0, 0));
     }
 
-    /// Where `ray` enters `b` within `(t_min, t_max)`, by a node holding `b` alone, computed
-    /// with separate rounding and (`FUSED`) with fused multiply-adds.
-    fn entry_by<const FUSED: bool>(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+    /// A node holding `b` alone, its faces as they are (exact in `f32` for these tests' boxes).
+    fn alone(b: Aabb) -> Node {
         let mut node = Node::EMPTY;
         let (lo, hi) = b.corners();
         for axis in 0..3 {
-            node.bounds[0][axis][0] = lo[axis];
-            node.bounds[1][axis][0] = hi[axis];
+            node.bounds[0][axis][0] = lo[axis] as f32;
+            node.bounds[1][axis][0] = hi[axis] as f32;
         }
-        let t = node.entries::<FUSED>(&RayInverse::new(ray), t_min, t_max);
-        // The empty slots are missed by every ray.
-        assert!(t[1..].iter().all(|&t| t == f64::INFINITY));
-        (t[0] < f64::INFINITY).then_some(t[0])
+        node
     }
 
-    /// Where `ray` enters `b`, the same both ways.
-    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
-        let plain = entry_by::<false>(b, ray, t_min, t_max);
-        assert_eq!(plain, entry_by::<true>(b, ray, t_min, t_max), "{ray:?}");
-        plain
+    /// Where `ray` enters `b` within `(t_min, t_max)`, tested in `f64`.
+    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f32> {
+        let (hit, t) = alone(b).enter(&RayInverse::new(ray), t_min, t_max);
+        // The empty slots are missed by every ray.
+        assert_eq!(hit & !1, 0);
+        (hit & 1 != 0).then_some(t[0])
+    }
+
+    /// The same in `f32` (`None` where that test cannot take the ray or run), which must agree.
+    fn entry_narrow(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<Option<f32>> {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(narrow) = Narrow::new(ray, t_min) {
+            let (hit, t) = alone(b).enter_narrow(&narrow, up(t_max));
+            assert_eq!(hit & !1, 0);
+            return Some((hit & 1 != 0).then_some(t[0]));
+        }
+        None
+    }
+
+    /// Where `ray` enters `b`, the same both ways where both can test it.
+    fn entry_both(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f32> {
+        let wide = entry(b, ray, t_min, t_max);
+        if let Some(narrow) = entry_narrow(b, ray, t_min, t_max) {
+            assert_eq!(narrow, wide, "{ray:?}");
+        }
+        wide
     }
 
     fn unit_box() -> Aabb {
@@ -856,30 +840,29 @@ mod tests {
 
     #[test]
     fn entry_is_where_the_ray_crosses_the_first_slab() {
-        let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
-        assert_eq!(entry(unit_box(), &ray, 0.0, f64::INFINITY), Some(2.0));
-        // From inside, the entry is t_min itself.
+        let ray = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(2.0, 0.1, 0.1));
+        assert_eq!(entry_both(unit_box(), &ray, 0.0, f64::INFINITY), Some(2.0));
+        // From inside, the entry is t_min itself (rounded down).
         let inside = Ray::new(Vec3::ZERO, Vec3::new(0.3, -0.2, 1.0));
         assert_eq!(
-            entry(unit_box(), &inside, 0.001, f64::INFINITY),
-            Some(0.001)
+            entry_both(unit_box(), &inside, 0.001, f64::INFINITY),
+            Some(node::down(0.001))
         );
     }
 
     #[test]
     fn misses_and_the_t_range_cull() {
         let b = unit_box();
-        let away = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0));
-        assert!(entry(b, &away, 0.0, f64::INFINITY).is_none());
+        let away = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(-1.0, 0.1, 0.1));
+        assert!(entry_both(b, &away, 0.0, f64::INFINITY).is_none());
+        let toward = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(1.0, 0.01, 0.01));
+        assert!(entry_both(b, &toward, 0.0, 3.9).is_none());
+        assert!(entry_both(b, &toward, 0.0, 4.1).is_some());
+        // A ray parallel to a slab and outside it is culled by that slab (in f64; the f32 test
+        // does not take rays with a zero direction component).
         let beside = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
-        assert!(entry_by::<false>(b, &beside, 0.0, f64::INFINITY).is_none());
-        // Fused, a slab the ray runs parallel to gives 1.5·∞ − 1.5·∞ = NaN, which is dropped:
-        // it does not cull, the spheres inside are tested, and they decide (see the tests
-        // above): slower for such a ray, never wrong.
-        assert!(entry_by::<true>(b, &beside, 0.0, f64::INFINITY).is_some());
-        let toward = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
-        assert!(entry(b, &toward, 0.0, 3.9).is_none());
-        assert!(entry(b, &toward, 0.0, 4.1).is_some());
+        assert!(entry(b, &beside, 0.0, f64::INFINITY).is_none());
+        assert_eq!(entry_narrow(b, &beside, 0.0, f64::INFINITY), None);
     }
 
     #[test]

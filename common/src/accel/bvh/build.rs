@@ -1,7 +1,8 @@
 //! Chapter 12 (beyond the book): building the hierarchy. The surface area heuristic builds a
-//! binary tree, which is then widened to four children a node for the traversal.
+//! binary tree, which is then widened to eight children a node for the traversal.
 
-use super::{Child, MAX_DEPTH, MAX_LEAF, Node, TRAVERSAL_COST, WIDTH};
+use super::node::{Node, WIDTH};
+use super::{Child, MAX_DEPTH, MAX_LEAF, TRAVERSAL_COST};
 use crate::accel::aabb::Aabb;
 
 /// A sphere being sorted into the tree.
@@ -64,7 +65,7 @@ pub(super) fn build(
 
 /// Turns the binary subtree at `child` into one of `WIDTH` children per node: each node takes
 /// its children's children in place of its largest inner children until it has `WIDTH`. Fewer
-/// levels means fewer trips through the traversal loop, and all four boxes cost one pass.
+/// levels means fewer trips through the traversal loop, and all eight boxes cost one pass.
 pub(super) fn widen(binary: &[Binary], child: Child, nodes: &mut Vec<Node>) -> Child {
     if child.is_leaf() {
         return child;
@@ -85,13 +86,7 @@ pub(super) fn widen(binary: &[Binary], child: Child, nodes: &mut Vec<Node>) -> C
     nodes.push(Node::EMPTY);
     for (k, (c, bx)) in kids.into_iter().enumerate() {
         let c = widen(binary, c, nodes);
-        let node = &mut nodes[here];
-        node.children[k] = c;
-        let (lo, hi) = bx.corners();
-        for axis in 0..3 {
-            node.bounds[0][axis][k] = lo[axis];
-            node.bounds[1][axis][k] = hi[axis];
-        }
+        nodes[here].set(k, c, &bx);
     }
     Child::inner(here)
 }
