@@ -23,7 +23,8 @@ pub(super) const REACH: f64 = 64.0;
 /// A node: the boxes of up to eight children side by side, by face, then axis, then child, so
 /// one pass of vector instructions tests all eight.
 #[derive(Clone, Copy, Debug)]
-#[repr(align(32))]
+// `C`: the bounds first, so each row of eight starts on a 32-byte boundary for the aligned loads.
+#[repr(C, align(32))]
 pub(super) struct Node {
     /// `bounds[0][axis][k]` is child k's minimum along `axis`, `bounds[1][axis][k]` its maximum.
     pub(super) bounds: [[[f32; WIDTH]; 3]; 2],
@@ -124,9 +125,10 @@ impl Node {
             _mm256_min_ps, _mm256_movemask_ps, _mm256_set1_ps, _mm256_storeu_ps,
         };
         let mut t0 = [0.0; WIDTH];
-        // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA; the loads are
-        // of a node's rows, 32-byte aligned (the node is, and each row is 32 bytes), and the
-        // store is of eight lanes into eight floats.
+        // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA; each load is of
+        // one row of a node's bounds, eight floats 32-byte aligned (the node is `repr(C)`,
+        // aligned to 32, its bounds first, each row 32 bytes), and the store is of eight lanes
+        // into eight floats.
         #[allow(unsafe_code)]
         let hit = unsafe {
             let mut near_max = _mm256_set1_ps(ray.t_min);
