@@ -50,8 +50,8 @@ pub(super) fn up(x: f64) -> f32 {
     f32::from_bits(f.to_bits() + u32::from(f64::from(f) < x))
 }
 
-/// How far a face at `x` is moved outwards: 2⁻¹⁹ (`REACH` + |x|), sixteen times the `f32`
-/// test's worst error in position, about 2⁻²⁴ (4 `REACH` + 2|x|) (see `Narrow`).
+/// How far a face at `x` is moved outwards: 2⁻¹⁹ (`REACH` + |x|), eight to sixteen times the
+/// `f32` test's worst error in position, about 2⁻²⁴ (4 `REACH` + 2|x|) (see `Narrow`).
 fn pad(x: f64) -> f64 {
     (REACH + x.abs()) * 2f64.powi(-19)
 }
@@ -154,8 +154,8 @@ impl Node {
 /// The error of a face's t, in position along the axis, for a face at x and an origin within
 /// `REACH` (R): the origin's rounding to `f32` (u R, u = 2⁻²⁴), 1/d's (u (|x| + R)), the product
 /// origin·(1/d)'s (u R) and the fused multiply-add's (u (|x| + R)): about u (4R + 2|x|), which
-/// each face's pad exceeds sixteen times. With t_min rounded down and the far bound t_max rounded
-/// up, the `f32` test meets every box the exact one does.
+/// each face's pad exceeds eight times or more. With t_min rounded down and the far bound t_max
+/// rounded up, the `f32` test meets every box the exact one does.
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Narrow {
