@@ -479,14 +479,24 @@ impl<M> Bvh<M> {
             let [ia, ib] = rays.map(RayInverse::new);
             let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
             let mut b = Walk::new(self.root, rays[1], ib, t_min, f64::INFINITY, sb);
-            self.pair(&mut a, &mut b);
+            self.pair_portable(&mut a, &mut b);
             [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
         })
     }
 
-    /// The two walks of [`Bvh::hit_pair`], a step each in turn while both go on.
-    // Not inlined: the f64 walks are the rare case, and inlined they make the f32 walks slower.
+    /// [`Bvh::pair`] in `f64`: not inlined, as the rare case, so that it does not crowd the
+    /// common one.
     #[inline(never)]
+    fn pair_portable<'w>(
+        &'w self,
+        a: &mut Walk<'w, '_, M, RayInverse>,
+        b: &mut Walk<'w, '_, M, RayInverse>,
+    ) {
+        self.pair(a, b);
+    }
+
+    /// The two walks of [`Bvh::hit_pair`], a step each in turn while both go on.
+    #[inline(always)]
     fn pair<'w, S: Slabs>(&'w self, a: &mut Walk<'w, '_, M, S>, b: &mut Walk<'w, '_, M, S>) {
         let (mut on_a, mut on_b) = (true, true);
         while on_a && on_b {
@@ -501,9 +511,11 @@ impl<M> Bvh<M> {
         }
     }
 
-    /// [`Bvh::pair`] in `f32`, compiled as [`Bvh::walk_narrow`] is.
+    /// [`Bvh::pair`] in `f32`, compiled as [`Bvh::walk_narrow`] is. Not inlined either: inlined
+    /// into the row's loop, the walks measured 1–2 % slower.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
+    #[inline(never)]
     fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
         self.pair(a, b);
     }
@@ -546,7 +558,7 @@ impl<M> Bvh<M> {
             f64::INFINITY,
             &mut sb,
         );
-        self.pair(&mut a, &mut b);
+        self.pair_portable(&mut a, &mut b);
         [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
     }
 }
