@@ -192,10 +192,21 @@ impl<M> Bvh<M> {
                 }
                 return walk.hit();
             }
-            let mut walk = Walk::new(self.root, ray, RayInverse::new(ray), t_min, t_max, stack);
-            while self.step(&mut walk) {}
-            walk.hit()
+            self.nearest_in_f64(ray, t_min, t_max, stack)
         })
+    }
+
+    /// [`Bvh::nearest`] with every box tested in `f64`: for any ray on any processor.
+    fn nearest_in_f64<'w>(
+        &'w self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        stack: &mut Vec<(f32, Child)>,
+    ) -> Option<(&'w Sphere<M>, HitRecord<'w, M>)> {
+        let mut walk = Walk::new(self.root, ray, RayInverse::new(ray), t_min, t_max, stack);
+        while self.step(&mut walk) {}
+        walk.hit()
     }
 }
 
@@ -476,23 +487,24 @@ impl<M> Bvh<M> {
                 }
                 return [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)];
             }
-            let [ia, ib] = rays.map(RayInverse::new);
-            let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
-            let mut b = Walk::new(self.root, rays[1], ib, t_min, f64::INFINITY, sb);
-            self.pair_portable(&mut a, &mut b);
-            [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
+            self.pair_in_f64(rays, t_min, [sa, sb])
         })
     }
 
-    /// [`Bvh::pair`] in `f64`: not inlined, as the rare case, so that it does not crowd the
-    /// common one.
+    /// [`Bvh::hit_pair`] with every box tested in `f64`: for any rays on any processor. Not
+    /// inlined, as the rare case, so that it does not crowd the common one.
     #[inline(never)]
-    fn pair_portable<'w>(
+    fn pair_in_f64<'w>(
         &'w self,
-        a: &mut Walk<'w, '_, M, RayInverse>,
-        b: &mut Walk<'w, '_, M, RayInverse>,
-    ) {
-        self.pair(a, b);
+        rays: [&Ray; 2],
+        t_min: f64,
+        [sa, sb]: [&mut Vec<(f32, Child)>; 2],
+    ) -> [Option<HitRecord<'w, M>>; 2] {
+        let [ia, ib] = rays.map(RayInverse::new);
+        let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
+        let mut b = Walk::new(self.root, rays[1], ib, t_min, f64::INFINITY, sb);
+        self.pair(&mut a, &mut b);
+        [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
     }
 
     /// The two walks of [`Bvh::hit_pair`], a step each in turn while both go on.
@@ -518,48 +530,6 @@ impl<M> Bvh<M> {
     #[inline(never)]
     fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
         self.pair(a, b);
-    }
-}
-
-#[cfg(test)]
-impl<M> Bvh<M> {
-    /// The walk with every box tested in `f64`, whatever the processor: what `hit` does where
-    /// the `f32` test may not run.
-    fn portable(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
-        let mut stack = Vec::new();
-        let mut walk = Walk::new(
-            self.root,
-            ray,
-            RayInverse::new(ray),
-            t_min,
-            t_max,
-            &mut stack,
-        );
-        while self.step(&mut walk) {}
-        walk.hit().map(|(_, rec)| rec)
-    }
-
-    /// [`Bvh::hit_pair`] with every box tested in `f64`.
-    fn portable_pair(&self, rays: [&Ray; 2], t_min: f64) -> [Option<HitRecord<'_, M>>; 2] {
-        let (mut sa, mut sb) = (Vec::new(), Vec::new());
-        let mut a = Walk::new(
-            self.root,
-            rays[0],
-            RayInverse::new(rays[0]),
-            t_min,
-            f64::INFINITY,
-            &mut sa,
-        );
-        let mut b = Walk::new(
-            self.root,
-            rays[1],
-            RayInverse::new(rays[1]),
-            t_min,
-            f64::INFINITY,
-            &mut sb,
-        );
-        self.pair_portable(&mut a, &mut b);
-        [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
     }
 }
 
@@ -611,7 +581,9 @@ mod tests {
                 bvh.hit(&ray, 0.001, f64::INFINITY),
             );
             // `hit` tests the boxes in `f32` where the processor can; in `f64` it must agree.
-            let portable = bvh.portable(&ray, 0.001, f64::INFINITY);
+            let portable = bvh
+                .nearest_in_f64(&ray, 0.001, f64::INFINITY, &mut Vec::new())
+                .map(|(_, rec)| rec);
             let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
             assert_eq!(key(&portable), key(&b));
             assert_eq!(a.is_some(), b.is_some());
@@ -720,7 +692,8 @@ mod tests {
             let expected = alone.map(key);
             assert_eq!(bvh.hit_pair([&a, &b], 0.001).map(key), expected);
             // `hit_pair` tests the boxes in `f32` where the processor can; in `f64` too.
-            assert_eq!(bvh.portable_pair([&a, &b], 0.001).map(key), expected);
+            let stacks = [&mut Vec::new(), &mut Vec::new()];
+            assert_eq!(bvh.pair_in_f64([&a, &b], 0.001, stacks).map(key), expected);
             hits += expected.iter().filter(|e| e.is_some()).count();
             one_of_two += usize::from(expected[0].is_some() != expected[1].is_some());
         }
@@ -742,7 +715,9 @@ mod tests {
         ray: &Ray,
     ) -> [Option<(u64, u32)>; 3] {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
-        let portable = bvh.portable(ray, 0.001, f64::INFINITY);
+        let portable = bvh
+            .nearest_in_f64(ray, 0.001, f64::INFINITY, &mut Vec::new())
+            .map(|(_, rec)| rec);
         [
             key(list.hit(ray, 0.001, f64::INFINITY)),
             key(bvh.hit(ray, 0.001, f64::INFINITY)),
