@@ -158,7 +158,7 @@ fn acne() {
     let m = measure(Bug::Acne);
     assert_eq!(
         m.figures(),
-        "RMSE 0.0413 (noise 0.0159); blocks 0.0340 (noise 0.0015); mean bug − fix (-0.0194, -0.0249, -0.0333)"
+        "RMSE 0.0412 (noise 0.0159); blocks 0.0337 (noise 0.0015); mean bug − fix (-0.0193, -0.0249, -0.0331)"
     );
     assert!(m.error > m.floor && m.bias.x < 0.0, "self-hits darken");
 }

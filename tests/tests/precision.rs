@@ -106,13 +106,15 @@ fn book_discriminant32(o: V32, d: V32, c: V32, r: f32) -> f32 {
     b * b - a * cc
 }
 
-/// The discriminant from the distance of the centre to the ray, a(r² − |perp|²), in f32.
+/// The discriminant from the distance of the centre to the ray, a·r² − |oc × d|², in f32.
 fn distance_discriminant32(o: V32, d: V32, c: V32, r: f32) -> f32 {
     let oc = sub32(o, c);
-    let (a, b) = (dot32(d, d), dot32(oc, d));
-    let k = b / a;
-    let perp = [oc[0] - k * d[0], oc[1] - k * d[1], oc[2] - k * d[2]];
-    a * (r * r - dot32(perp, perp))
+    let across = [
+        oc[1] * d[2] - oc[2] * d[1],
+        oc[2] * d[0] - oc[0] * d[2],
+        oc[0] * d[1] - oc[1] * d[0],
+    ];
+    dot32(d, d) * (r * r) - dot32(across, across)
 }
 
 /// The near root in f32: the book's (−b − √Δ)/a, and c/q with q = −(b + sign(b)√Δ).
@@ -208,17 +210,17 @@ fn at_the_covers_horizon_neither_discriminant_form_wins_in_f32() {
     );
     // Both fail, only very near the horizon, and the distance form is no better.
     assert!(count(|r| r.1) > 0 && count(|r| r.2) > 0);
-    assert_eq!(format!("{book:.1e} {distance:.1e}"), "8.3e-7 1.1e-6");
+    assert_eq!(format!("{book:.1e} {distance:.1e}"), "8.3e-7 1.5e-6");
     assert!(
         distance > book / 2.0,
         "the distance form helped: {distance:.1e} against {book:.1e}"
     );
-    // A pixel of the 1200 × 800 cover spans about 4.4e-4 rad: some 400 times the widest miss.
+    // A pixel of the 1200 × 800 cover spans about 4.4e-4 rad: some 300 times the widest miss.
     let (_, ny) = ch12_cover::SIZE;
     let camera = ch12_cover::camera(1.5);
     let pixel = camera.vertical.length() / f64::from(ny) / 10.0;
     let hundreds = (pixel / distance.max(book) / 100.0).round() * 100.0;
-    assert_eq!(format!("{pixel:.1e} {hundreds}"), "4.4e-4 400");
+    assert_eq!(format!("{pixel:.1e} {hundreds}"), "4.4e-4 300");
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //!
 //! Most spheres the cover's rays test and miss are the one the ray has just left (the ground, or
 //! the small sphere it bounced off): it starts on the surface and heads away. Two dot products
-//! show that, where the full test (`Sphere::roots`) needs a square root and three divisions.
+//! show that, where the full test (`Sphere::roots`) needs a square root and two divisions.
 
 use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;

@@ -43,10 +43,10 @@ impl<M> Sphere<M> {
     /// The two ray parameters where the ray crosses the sphere, nearest first, if it does.
     ///
     /// Solved in the forms that keep their precision. The discriminant comes from the distance of
-    /// the centre to the ray, not from b² − ac, which cancels for a far sphere (distance ≫
-    /// radius); near the horizon of a huge near sphere both forms cancel alike. The roots are q/a
-    /// and c/q with q = −(b + sign(b)√Δ), so neither subtracts near-equal terms, as the book's
-    /// near root does for a huge sphere (there c ≪ b²).
+    /// the centre to the ray, |f × d| / |d|, as a·r² − |f × d|², not from b² − ac, which cancels
+    /// for a far sphere (distance ≫ radius); near the horizon of a huge near sphere both forms
+    /// cancel alike. The roots are q/a and c/q with q = −(b + sign(b)√Δ), so neither subtracts
+    /// near-equal terms, as the book's near root does for a huge sphere (there c ≪ b²).
     #[inline]
     #[must_use]
     pub fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
@@ -54,8 +54,10 @@ impl<M> Sphere<M> {
         let a = ray.direction.length_squared();
         let half_b = f.dot(ray.direction);
         let c = f.length_squared() - self.radius * self.radius;
-        let perpendicular = f - (half_b / a) * ray.direction;
-        let discriminant = a * (self.radius * self.radius - perpendicular.length_squared());
+        // The cross product gives the distance without a division, so the square root waits
+        // on nothing slower than products.
+        let across = f.cross(ray.direction);
+        let discriminant = a * (self.radius * self.radius) - across.length_squared();
         if discriminant < 0.0 {
             return None;
         }
