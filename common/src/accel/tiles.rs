@@ -17,7 +17,7 @@ pub const SIDE: u32 = 16;
 
 /// The most spheres a tile's camera rays test in turn; a tile whose beam may meet more (a
 /// small image's wide tiles, a crowded scene) has its rays walk the tree instead. A camera ray
-/// walks the cover's tree in the time of about 13 sphere tests (251 ns against 19 ns in the
+/// walks the cover's tree in the time of about 17 sphere tests (188 ns against 11 ns in the
 /// hot-path benchmarks), and, nearest first, seldom tests a whole list.
 pub const MOST: usize = 16;
 
