@@ -24,9 +24,6 @@ pub struct RayInverse {
     pub inv_direction: [f64; 3],
     /// Whether each direction component is negative (then a box's max face is met first).
     pub negative: [bool; 3],
-    /// origin × inv_direction, per component: a face at x is then met at x·inv − this, one
-    /// fused multiply-add.
-    pub scaled_origin: [f64; 3],
 }
 
 impl RayInverse {
@@ -41,7 +38,6 @@ impl RayInverse {
             inv_direction,
             // 1/−0 is −∞: the sign of the reciprocal, not of the direction, orders the faces.
             negative: inv_direction.map(|i| i < 0.0),
-            scaled_origin: std::array::from_fn(|a| o.to_array()[a] * inv_direction[a]),
         }
     }
 }

@@ -779,20 +779,10 @@ mod tests {
         assert_eq!((rec.t, *rec.material), (2.0, 0));
     }
 
-    /// A node holding `b` alone, its faces as they are (exact in `f32` for these tests' boxes).
-    fn alone(b: Aabb) -> Node {
-        let mut node = Node::EMPTY;
-        let (lo, hi) = b.corners();
-        for axis in 0..3 {
-            node.bounds[0][axis][0] = lo[axis] as f32;
-            node.bounds[1][axis][0] = hi[axis] as f32;
-        }
-        node
-    }
-
     /// Where `ray` enters `b` within `(t_min, t_max)`, tested in `f64`.
     fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f32> {
-        let (hit, t) = alone(b).enter(&RayInverse::new(ray), t_min, t_max);
+        // Unpadded: these tests' boxes are exact in `f32`.
+        let (hit, t) = Node::unpadded(&b).enter(&RayInverse::new(ray), t_min, t_max);
         // The empty slots are missed by every ray.
         assert_eq!(hit & !1, 0);
         (hit & 1 != 0).then_some(t[0])
@@ -802,7 +792,7 @@ mod tests {
     fn entry_narrow(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<Option<f32>> {
         #[cfg(target_arch = "x86_64")]
         if let Some(narrow) = Narrow::new(ray, t_min) {
-            let (hit, t) = alone(b).enter_narrow(&narrow, up(t_max));
+            let (hit, t) = Node::unpadded(&b).enter_narrow(&narrow, up(t_max));
             assert_eq!(hit & !1, 0);
             return Some((hit & 1 != 0).then_some(t[0]));
         }

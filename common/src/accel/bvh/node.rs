@@ -73,6 +73,19 @@ impl Node {
         self.children[k] = child;
     }
 
+    /// A node holding `b` alone in slot 0, its faces rounded to the nearest `f32` and not
+    /// padded: what the pads are there to avoid, for the tests.
+    #[cfg(test)]
+    pub(super) fn unpadded(b: &Aabb) -> Node {
+        let mut node = Node::EMPTY;
+        let (lo, hi) = b.corners();
+        for axis in 0..3 {
+            node.bounds[0][axis][0] = lo[axis] as f32;
+            node.bounds[1][axis][0] = hi[axis] as f32;
+        }
+        node
+    }
+
     /// Slot `k`'s box as stored (padded), or `None` for an unused slot.
     pub(super) fn slot(&self, k: usize) -> Option<Aabb> {
         let corner = |face: usize| {
@@ -222,11 +235,8 @@ mod tests {
 
     /// Whether `node`'s slot 0 lets `ray` in by the `f32` test.
     fn meets_narrow(node: &Node, ray: &Ray, t_min: f64) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        if let Some(narrow) = Narrow::new(ray, t_min) {
-            return node.enter_narrow(&narrow, f32::INFINITY).0 & 1 != 0;
-        }
-        panic!("the f32 test cannot take {ray:?} here")
+        let narrow = Narrow::new(ray, t_min).expect("a ray the f32 test takes");
+        node.enter_narrow(&narrow, f32::INFINITY).0 & 1 != 0
     }
 
     #[test]
@@ -277,13 +287,7 @@ mod tests {
             padded.set(0, Child::NONE, &b);
             assert!(meets_narrow(&padded, &ray, 0.0), "{b:?} {ray:?}");
             // The same box rounded to the nearest f32, unpadded.
-            let mut nearest = Node::EMPTY;
-            let (lo, hi) = b.corners();
-            for a in 0..3 {
-                nearest.bounds[0][a][0] = lo[a] as f32;
-                nearest.bounds[1][a][0] = hi[a] as f32;
-            }
-            lost_unpadded += usize::from(!meets_narrow(&nearest, &ray, 0.0));
+            lost_unpadded += usize::from(!meets_narrow(&Node::unpadded(&b), &ray, 0.0));
         }
         assert!(met > 30_000, "{met} rays met their box");
         // 11,431 of 88,289 at this seed.
