@@ -241,6 +241,14 @@ fn main() {
         100.0 * (straight - free) / bvh,
         100.0 * (bvh - straight) / bvh
     );
+    // Each oracle does less than the render before it, so rounds out of that order measured the
+    // host, not the code.
+    if !(free < straight && straight < bvh) {
+        println!(
+            "  (out of order: each oracle should be faster than the render above it; the host's \
+             speed changed between rounds, so this split means nothing: run again)"
+        );
+    }
 
     accuracy_for_time(program.as_ref().ok());
 
