@@ -5,7 +5,11 @@
 //! cores slow while both are busy, not work split unevenly).
 //! First, in the same run, the book's algorithm in C++ on the same cover
 //! (`tests/reference/book_ch07_11.cc`, one thread, compiled here with `$CXX -O3 -march=native`
-//! as the book's program was measured), so the ratio to it is measured, not quoted.
+//! as the book's program was measured), so the ratio to it is measured, not quoted. With
+//! `AUTHOR_PROGRAM` set to the `main.cc` of the author's own 2016 program (his repository's first
+//! commit of code), that program is compiled the same way and timed once too, after the stand-in,
+//! and the ratios to it use its measured time; otherwise they use the 1.65x that the stand-in's
+//! time is scaled by (timed in pairs on another machine).
 //!
 //! Then the floor under any search (`weekend_bench::oracle`): at 300x200, in rounds that take
 //! turns with the C++ program, the render through the BVH, through an oracle that tests only
@@ -30,22 +34,28 @@ use weekend_bench::oracle::Recorder;
 /// when dropped).
 struct BookProgram(PathBuf);
 
+/// Compiles `src` with `$CXX` (default `c++`) `-O3 -march=native` into the temporary directory
+/// as `name`, or says why it could not.
+fn compile(src: &Path, name: &str) -> Result<PathBuf, String> {
+    let exe = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
+    let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
+    let built = Command::new(&cxx)
+        .args(["-O3", "-march=native", "-o"])
+        .arg(&exe)
+        .arg(src)
+        .status()
+        .map_err(|e| format!("{cxx}: {e}"))?;
+    if !built.success() {
+        return Err(format!("{cxx} failed on {}", src.display()));
+    }
+    Ok(exe)
+}
+
 impl BookProgram {
-    /// Compiles it with `$CXX` (default `c++`) `-O3 -march=native`, or says why it could not.
+    /// Compiles it, or says why it could not.
     fn build() -> Result<BookProgram, String> {
         let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference/book_ch07_11.cc");
-        let exe = std::env::temp_dir().join(format!("weekend-book-cover-{}", std::process::id()));
-        let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
-        let built = Command::new(&cxx)
-            .args(["-O3", "-march=native", "-o"])
-            .arg(&exe)
-            .arg(&src)
-            .status()
-            .map_err(|e| format!("{cxx}: {e}"))?;
-        if !built.success() {
-            return Err(format!("{cxx} failed on {}", src.display()));
-        }
-        Ok(BookProgram(exe))
+        compile(&src, "weekend-book-cover").map(BookProgram)
     }
 
     /// The wall seconds it takes for the cover at `width` x `height` and the book's samples.
@@ -113,6 +123,22 @@ impl Drop for BookProgram {
     }
 }
 
+/// The wall seconds of the author's own 2016 program at its own settings (the cover at
+/// 1200x800, 10 spp: those of the book), compiled from `src` as the stand-in is; its image,
+/// which it prints, is not wanted.
+fn author_seconds(src: &Path) -> Result<f64, String> {
+    let exe = compile(src, "weekend-author-cover")?;
+    let start = Instant::now();
+    let ran = Command::new(&exe).stdout(Stdio::null()).status();
+    let seconds = start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_file(&exe);
+    match ran {
+        Ok(status) if status.success() => Ok(seconds),
+        Ok(status) => Err(format!("it exited with {status}")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
 /// Renders and returns the result with the CPU seconds it took (all threads).
 fn timed(grid: i32, accel: Accel, settings: &RenderSettings) -> (Rendered, f64) {
     let world = world_on_grid(Layout::Book, grid);
@@ -170,6 +196,18 @@ fn main() {
         Ok(s) => println!("\nthe book's algorithm in C++, one thread, same cover: {s:.2} s wall"),
         Err(e) => println!("\nthe book's algorithm in C++: not run ({e})"),
     }
+    // How much longer the author's program takes than the stand-in: measured if it is given.
+    let mut author_factor = (1.65, "timed in pairs elsewhere; AUTHOR_PROGRAM measures it");
+    if let Some(src) = std::env::var_os("AUTHOR_PROGRAM") {
+        match (author_seconds(Path::new(&src)), &reference) {
+            (Ok(a), Ok(s)) => {
+                println!("the author's 2016 program, one thread, its cover: {a:.2} s wall");
+                author_factor = (a / s, "its time measured above");
+            }
+            (Ok(a), Err(_)) => println!("the author's 2016 program: {a:.2} s wall"),
+            (Err(e), _) => println!("the author's 2016 program: not run ({e})"),
+        }
+    }
     println!(
         "\ncover, book settings ({}x{}, {} spp, seed 0), BVH, all threads:",
         SIZE.0, SIZE.1, SAMPLES
@@ -196,13 +234,13 @@ fn main() {
         one.stats.mrays_per_second()
     );
     if let Ok(s) = reference {
-        // The author's 2016 program takes 1.65x the stand-in's time (1.51-1.83, timed in pairs).
+        let (factor, why) = author_factor;
         for (name, wall) in [("2 threads", walls[0]), ("1 thread", one_wall)] {
             println!(
-                "  {name}: {:.1}x faster than the C++ program, about {:.1}x the author's \
-                 (1.65x the C++ time; the target is 40x, 24x the C++ program, on 2 threads)",
+                "  {name}: {:.1}x faster than the C++ program, {:.1}x the author's ({factor:.2}x \
+                 the C++ time: {why}; the target is 40x, 24x the C++ program, on 2 threads)",
                 s / wall,
-                1.65 * s / wall
+                factor * s / wall
             );
         }
     }
@@ -250,7 +288,7 @@ fn main() {
         );
     }
 
-    accuracy_for_time(program.as_ref().ok());
+    accuracy_for_time(program.as_ref().ok(), author_factor.0);
 
     let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
         println!("\n{label}:");
@@ -321,8 +359,9 @@ fn converged() -> Image {
 
 /// RMSE·√time of the cover at 300x200, 64 spp (seed 1), ours on 2 threads and 1 and the C++
 /// program's, against the converged cover: the error reached for the time, whose ratio is how
-/// much sooner one gets the same accuracy, squared.
-fn accuracy_for_time(book: Option<&BookProgram>) {
+/// much sooner one gets the same accuracy, squared. The author's program would take `factor`
+/// times the C++ program's time.
+fn accuracy_for_time(book: Option<&BookProgram>, factor: f64) {
     let (w, h, spp) = (300, 200, 64);
     let reference = converged();
     println!(
@@ -362,12 +401,12 @@ fn accuracy_for_time(book: Option<&BookProgram>) {
             println!(
                 "  {:<24} RMSE {e:.5}, {seconds:.3} s, RMSE·√s {score:.5}: ours is {:.1}x better \
                  on 2 threads, {:.1}x on 1 (about {:.1}x and {:.1}x against the author's, whose \
-                 time is 1.65x)",
+                 time is {factor:.2}x)",
                 "the C++ program",
                 score / ours[0],
                 score / ours[1],
-                1.65f64.sqrt() * score / ours[0],
-                1.65f64.sqrt() * score / ours[1]
+                factor.sqrt() * score / ours[0],
+                factor.sqrt() * score / ours[1]
             );
         }
         Some(Err(e)) => println!("  the C++ program: not run ({e})"),
