@@ -28,8 +28,8 @@ use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;
 use build::{Item, build, widen};
 #[cfg(target_arch = "x86_64")]
-use node::{Narrow, up};
-use node::{Node, WIDTH};
+use node::Narrow;
+use node::{Node, WIDTH, up};
 
 /// The most spheres a leaf may hold.
 const MAX_LEAF: usize = 4;
@@ -222,13 +222,13 @@ thread_local! {
 /// in `f32` ([`Narrow`]).
 trait Slabs: Copy {
     /// Which of `node`'s children the ray meets within `(t_min, closest)`, as bits, and where
-    /// it enters each, rounded down.
-    fn enter(&self, node: &Node, t_min: f64, closest: f64) -> (u32, [f32; WIDTH]);
+    /// it enters each, rounded down; `bound` is `closest` rounded up to `f32`.
+    fn enter(&self, node: &Node, t_min: f64, closest: f64, bound: f32) -> (u32, [f32; WIDTH]);
 }
 
 impl Slabs for RayInverse {
     #[inline(always)]
-    fn enter(&self, node: &Node, t_min: f64, closest: f64) -> (u32, [f32; WIDTH]) {
+    fn enter(&self, node: &Node, t_min: f64, closest: f64, _: f32) -> (u32, [f32; WIDTH]) {
         node.enter(self, t_min, closest)
     }
 }
@@ -236,8 +236,8 @@ impl Slabs for RayInverse {
 #[cfg(target_arch = "x86_64")]
 impl Slabs for Narrow {
     #[inline(always)]
-    fn enter(&self, node: &Node, _: f64, closest: f64) -> (u32, [f32; WIDTH]) {
-        node.enter_narrow(self, up(closest))
+    fn enter(&self, node: &Node, _: f64, _: f64, bound: f32) -> (u32, [f32; WIDTH]) {
+        node.enter_narrow(self, bound)
     }
 }
 
@@ -249,6 +249,9 @@ struct Walk<'w, 'r, M, S> {
     t_min: f64,
     /// The nearest hit's t so far (at first the interval's end).
     closest: f64,
+    /// `closest` rounded up to `f32`, the far bound of the `f32` box tests (the `f64` ones
+    /// ignore it): rounded once each time `closest` shrinks, not at every node.
+    bound: f32,
     /// The winner so far, at `closest`: its index in the list and the sphere. Its record (a
     /// point and a division for the normal) is made once, for the last winner only.
     best: Option<(u32, &'w Sphere<M>)>,
@@ -274,6 +277,7 @@ impl<'w, 'r, M, S: Slabs> Walk<'w, 'r, M, S> {
             slabs,
             t_min,
             closest: t_max,
+            bound: up(t_max),
             best: None,
             child: root,
             stack,
@@ -297,7 +301,7 @@ impl<M> Bvh<M> {
             self.leaf(walk, child);
         } else {
             let node = &self.nodes[child.first as usize];
-            let (hit, t) = walk.slabs.enter(node, walk.t_min, walk.closest);
+            let (hit, t) = walk.slabs.enter(node, walk.t_min, walk.closest, walk.bound);
             if descend(walk, node, hit, &t) {
                 return true;
             }
@@ -330,6 +334,7 @@ impl<M> Bvh<M> {
             };
             if wins(t, index, walk.closest, walk.best) {
                 walk.closest = t;
+                walk.bound = up(t);
                 walk.best = Some((index, sphere));
             }
         }
