@@ -300,7 +300,12 @@ impl<M> Bvh<M> {
         if child.is_leaf() {
             self.leaf(walk, child);
         } else {
-            let node = &self.nodes[child.first as usize];
+            debug_assert!((child.first as usize) < self.nodes.len());
+            // SAFETY: an inner child's `first` is the index of its node, which the build
+            // (`build::widen`) pushed before it made the child: always in bounds. No bounds
+            // check on the walk's chain (1-2 % of the render, with the leaf's below).
+            #[allow(unsafe_code)]
+            let node = unsafe { self.nodes.get_unchecked(child.first as usize) };
             let (hit, t) = walk.slabs.enter(node, walk.t_min, walk.closest, walk.bound);
             if descend(walk, node, hit, &t) {
                 return true;
@@ -321,7 +326,12 @@ impl<M> Bvh<M> {
     #[inline(always)]
     fn leaf<'w, S>(&'w self, walk: &mut Walk<'w, '_, M, S>, child: Child) {
         let leaf = child.first as usize..(child.first + child.count) as usize;
-        for (sphere, index) in &self.spheres[leaf] {
+        debug_assert!(leaf.end <= self.spheres.len());
+        // SAFETY: a leaf's spheres are a run of the list the build sorted, `first` to
+        // `first + count`, which it made from that list's own indices: always in bounds.
+        #[allow(unsafe_code)]
+        let spheres = unsafe { self.spheres.get_unchecked(leaf) };
+        for (sphere, index) in spheres {
             let index = *index;
             // Most misses are the sphere the ray has just left: skip their full test.
             if behind(sphere, walk.ray, walk.t_min) {
