@@ -303,7 +303,7 @@ impl<M> Bvh<M> {
             debug_assert!((child.first as usize) < self.nodes.len());
             // SAFETY: an inner child's `first` is the index of its node, which the build
             // (`build::widen`) pushed before it made the child: always in bounds. No bounds
-            // check on the walk's chain (1-2 % of the render, with the leaf's below).
+            // check on the walk's chain (2-4 % of the render, with the leaf's below).
             #[allow(unsafe_code)]
             let node = unsafe { self.nodes.get_unchecked(child.first as usize) };
             let (hit, t) = walk.slabs.enter(node, walk.t_min, walk.closest, walk.bound);
