@@ -18,6 +18,8 @@ use crate::plumbing::passes::{Watch, render_passes};
 use crate::plumbing::progress::{progress_bar, row_order};
 use crate::shards::shard::{Provenance, Shard, shard_seed};
 #[cfg(not(target_family = "wasm"))]
+use rayon::iter::ParallelExtend;
+#[cfg(not(target_family = "wasm"))]
 use std::io::IsTerminal;
 #[cfg(not(target_family = "wasm"))]
 use std::sync::Mutex;
@@ -237,7 +239,10 @@ where
         settings.report && std::io::stderr().is_terminal(),
     );
     let start = Instant::now();
-    let mut pixels = vec![Color::ZERO; nx * ny];
+    // Zeroed by the pool's threads together: alone, the first touch of the cover's 23 MB of
+    // pixels took one thread 10 ms before any ray was traced.
+    let mut pixels = Vec::with_capacity(nx * ny);
+    pool.install(|| pixels.par_extend(rayon::iter::repeat_n(Color::ZERO, nx * ny)));
     // Each thread takes the next row of `order` until none is left: the rows done at any moment
     // spread over the image, so the bar's estimate holds (see `progress`). Each row is locked
     // once, by the one thread that renders it.
