@@ -161,21 +161,29 @@ impl<M> Hittable for Bvh<M> {
 
     #[inline]
     fn hit(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<HitRecord<'_, M>> {
-        self.nearest(ray, t_min, t_max).map(|(_, rec)| rec)
+        self.nearest(ray, t_min, t_max)
+            .map(|found| found.record(ray))
     }
 
     /// The list's answer: the nearest sphere's own bound, from its re-projected point.
     fn hit_bounded(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(HitRecord<'_, M>, f64)> {
-        let (sphere, rec) = self.nearest(ray, t_min, t_max)?;
-        // The sphere's nearest root in (t_min, rec.t] is rec.t itself: the same hit, bounded.
-        sphere.hit_bounded(ray, t_min, next_up(rec.t))
+        let found = self.nearest(ray, t_min, t_max)?;
+        // The sphere's nearest root in (t_min, t] is t itself: the same hit, bounded.
+        found.sphere.hit_bounded(ray, t_min, next_up(found.t))
     }
 }
 
 impl<M> Bvh<M> {
+    /// The nearest hit in `(t_min, ∞)`, as [`Hittable::hit`] finds it, its record not made.
+    #[inline]
+    #[must_use]
+    pub fn find(&self, ray: &Ray, t_min: f64) -> Option<Found<'_, M>> {
+        self.nearest(ray, t_min, f64::INFINITY)
+    }
+
     /// The nearest hit in `(t_min, t_max)` and the sphere it is on.
     #[inline]
-    fn nearest(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<(&Sphere<M>, HitRecord<'_, M>)> {
+    fn nearest(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Found<'_, M>> {
         if self.spheres.is_empty() {
             return None;
         }
@@ -190,7 +198,7 @@ impl<M> Bvh<M> {
                 unsafe {
                     self.walk_narrow(&mut walk);
                 }
-                return walk.hit();
+                return walk.found();
             }
             self.nearest_in_f64(ray, t_min, t_max, stack)
         })
@@ -203,10 +211,10 @@ impl<M> Bvh<M> {
         t_min: f64,
         t_max: f64,
         stack: &mut Vec<(f32, Child)>,
-    ) -> Option<(&'w Sphere<M>, HitRecord<'w, M>)> {
+    ) -> Option<Found<'w, M>> {
         let mut walk = Walk::new(self.root, ray, RayInverse::new(ray), t_min, t_max, stack);
         while self.step(&mut walk) {}
-        walk.hit()
+        walk.found()
     }
 }
 
@@ -284,11 +292,13 @@ impl<'w, 'r, M, S: Slabs> Walk<'w, 'r, M, S> {
         }
     }
 
-    /// The hit found, with the sphere it is on.
+    /// The sphere hit and where, its record not yet made.
     #[inline(always)]
-    fn hit(&self) -> Option<(&'w Sphere<M>, HitRecord<'w, M>)> {
-        self.best
-            .map(|(_, sphere)| (sphere, sphere.record(self.ray, self.closest)))
+    fn found(&self) -> Option<Found<'w, M>> {
+        self.best.map(|(_, sphere)| Found {
+            sphere,
+            t: self.closest,
+        })
     }
 }
 
@@ -402,6 +412,35 @@ fn resume<M, S>(walk: &mut Walk<'_, '_, M, S>) -> bool {
     false
 }
 
+/// A ray's nearest hit as the tree finds it: the sphere and the ray parameter, its record
+/// ([`Found::record`]) made by whoever needs it. Small, so two of them pass between the walks
+/// and the caller in registers rather than as two records copied through memory.
+#[derive(Debug)]
+pub struct Found<'w, M> {
+    /// The sphere hit.
+    pub sphere: &'w Sphere<M>,
+    /// The ray parameter of the hit.
+    pub t: f64,
+}
+
+// By hand: a derive would copy only where the material `M` is `Copy` itself.
+impl<M> Clone for Found<'_, M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M> Copy for Found<'_, M> {}
+
+impl<'w, M> Found<'w, M> {
+    /// The hit record, as [`Hittable::hit`] gives it, of `ray` (the ray that found the hit).
+    #[inline]
+    #[must_use]
+    pub fn record(self, ray: &Ray) -> HitRecord<'w, M> {
+        self.sphere.record(ray, self.t)
+    }
+}
+
 /// A sphere a beam may meet ([`Bvh::met_by`]): where it is in the tree, and the least ray
 /// parameter at which a ray of the beam can reach it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -455,7 +494,7 @@ impl<M> Bvh<M> {
     /// first until the rest are known to be no nearer.
     #[inline]
     #[must_use]
-    pub fn hit_among(&self, ray: &Ray, t_min: f64, among: &[Met]) -> Option<HitRecord<'_, M>> {
+    pub fn hit_among(&self, ray: &Ray, t_min: f64, among: &[Met]) -> Option<Found<'_, M>> {
         let mut closest = f64::INFINITY;
         let mut best: Option<(u32, &Sphere<M>)> = None;
         for met in among {
@@ -472,7 +511,7 @@ impl<M> Bvh<M> {
                 best = Some((*index, sphere));
             }
         }
-        best.map(|(_, sphere)| sphere.record(ray, closest))
+        best.map(|(_, sphere)| Found { sphere, t: closest })
     }
 }
 
@@ -483,7 +522,7 @@ impl<M> Bvh<M> {
     /// One walk is a chain: a node's boxes are tested before the next node is known. Stepping
     /// two walks in turn lets the processor work on one ray's node while the other's waits
     /// (`accel::pairs`: the cover renders 1.07–1.08 times as fast).
-    pub fn hit_pair(&self, rays: [&Ray; 2], t_min: f64) -> [Option<HitRecord<'_, M>>; 2] {
+    pub fn hit_pair(&self, rays: [&Ray; 2], t_min: f64) -> [Option<Found<'_, M>>; 2] {
         if self.spheres.is_empty() {
             return [None, None];
         }
@@ -500,7 +539,7 @@ impl<M> Bvh<M> {
                 unsafe {
                     self.pair_narrow(&mut a, &mut b);
                 }
-                return [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)];
+                return [a.found(), b.found()];
             }
             self.pair_in_f64(rays, t_min, [sa, sb])
         })
@@ -514,12 +553,12 @@ impl<M> Bvh<M> {
         rays: [&Ray; 2],
         t_min: f64,
         [sa, sb]: [&mut Vec<(f32, Child)>; 2],
-    ) -> [Option<HitRecord<'w, M>>; 2] {
+    ) -> [Option<Found<'w, M>>; 2] {
         let [ia, ib] = rays.map(RayInverse::new);
         let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
         let mut b = Walk::new(self.root, rays[1], ib, t_min, f64::INFINITY, sb);
         self.pair(&mut a, &mut b);
-        [a.hit().map(|(_, rec)| rec), b.hit().map(|(_, rec)| rec)]
+        [a.found(), b.found()]
     }
 
     /// The two walks of [`Bvh::hit_pair`], a step each in turn while both go on.
@@ -598,7 +637,7 @@ mod tests {
             // `hit` tests the boxes in `f32` where the processor can; in `f64` it must agree.
             let portable = bvh
                 .nearest_in_f64(&ray, 0.001, f64::INFINITY, &mut Vec::new())
-                .map(|(_, rec)| rec);
+                .map(|found| found.record(&ray));
             let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
             assert_eq!(key(&portable), key(&b));
             assert_eq!(a.is_some(), b.is_some());
@@ -669,9 +708,10 @@ mod tests {
                 let u = s.0 + (s.1 - s.0) * uniform(&mut rng);
                 let v = t.0 + (t.1 - t.0) * uniform(&mut rng);
                 let ray = camera.get_ray_through_lens(u, v, &mut rng);
-                let among = bvh.hit_among(&ray, 0.001, &met);
+                let among = bvh.hit_among(&ray, 0.001, &met).map(|f| f.record(&ray));
                 assert_eq!(key(among), key(list.hit(&ray, 0.001, f64::INFINITY)));
-                assert_eq!(key(bvh.hit_among(&ray, 0.001, &swapped)), key(among));
+                let swapped = bvh.hit_among(&ray, 0.001, &swapped).map(|f| f.record(&ray));
+                assert_eq!(key(swapped), key(among));
                 tested += 1;
                 hits += usize::from(among.is_some());
             }
@@ -705,10 +745,20 @@ mod tests {
                 bvh.hit(&b, 0.001, f64::INFINITY),
             ];
             let expected = alone.map(key);
-            assert_eq!(bvh.hit_pair([&a, &b], 0.001).map(key), expected);
+            let records = |found: [Option<Found<'_, u32>>; 2]| {
+                [
+                    found[0].map(|f| f.record(&a)),
+                    found[1].map(|f| f.record(&b)),
+                ]
+                .map(key)
+            };
+            assert_eq!(records(bvh.hit_pair([&a, &b], 0.001)), expected);
             // `hit_pair` tests the boxes in `f32` where the processor can; in `f64` too.
             let stacks = [&mut Vec::new(), &mut Vec::new()];
-            assert_eq!(bvh.pair_in_f64([&a, &b], 0.001, stacks).map(key), expected);
+            assert_eq!(records(bvh.pair_in_f64([&a, &b], 0.001, stacks)), expected);
+            // Found alone, without its record, too.
+            let found = [bvh.find(&a, 0.001), bvh.find(&b, 0.001)];
+            assert_eq!(records(found), expected);
             hits += expected.iter().filter(|e| e.is_some()).count();
             one_of_two += usize::from(expected[0].is_some() != expected[1].is_some());
         }
@@ -732,7 +782,7 @@ mod tests {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
         let portable = bvh
             .nearest_in_f64(ray, 0.001, f64::INFINITY, &mut Vec::new())
-            .map(|(_, rec)| rec);
+            .map(|found| found.record(ray));
         [
             key(list.hit(ray, 0.001, f64::INFINITY)),
             key(bvh.hit(ray, 0.001, f64::INFINITY)),
@@ -882,7 +932,7 @@ mod tests {
             .expect("one sphere is within the limit");
         assert_eq!(met.len(), 1);
         assert_eq!(
-            key(one.hit_among(&ray, 0.0, &met)),
+            key(one.hit_among(&ray, 0.0, &met).map(|f| f.record(&ray))),
             key(one.hit(&ray, 0.0, f64::INFINITY))
         );
         assert_eq!(one.met_by(&beam, 0), None);

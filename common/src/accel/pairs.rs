@@ -7,11 +7,10 @@
 //! changes when its rays are traced, never what they draw or hit, so every pixel is the colour
 //! the plain render gives it, bit for bit (`tests/tests/bvh.rs`).
 
-use crate::accel::bvh::Bvh;
+use crate::accel::bvh::{Bvh, Found};
 use crate::accel::tiles::Tiles;
 use crate::book::acne::AcneGuard;
 use crate::book::camera::Camera;
-use crate::book::hittable::{HitRecord, Hittable};
 use crate::book::material::Material;
 use crate::book::random::pixel_rng;
 use crate::book::ray::Ray;
@@ -123,7 +122,7 @@ impl<'a> Pairs<'a> {
                 if stopped() {
                     return (tally.rays, tally.non_finite);
                 }
-                let hit = self.world.hit(&p.ray, self.t_min, f64::INFINITY);
+                let hit = self.world.find(&p.ray, self.t_min);
                 if self.advance(&mut p, hit, j) {
                     break;
                 }
@@ -205,7 +204,7 @@ impl<'a> Pairs<'a> {
 
     /// One bounce of the pixel's path, given what its ray hit: a step of
     /// [`Tracer::ray_color`]'s loop. The colour the sample sees, once its path ends.
-    fn bounce(&self, pixel: &mut Pixel, hit: Option<HitRecord<'_, Material>>) -> Option<Color> {
+    fn bounce(&self, pixel: &mut Pixel, hit: Option<Found<'_, Material>>) -> Option<Color> {
         pixel.sampler.count_ray();
         match hit {
             None => Some(
@@ -215,7 +214,8 @@ impl<'a> Pairs<'a> {
             ),
             // As in the book, a ray past the last bounce that hits anything is black.
             Some(_) if pixel.depth == self.tracer.max_depth => Some(Color::ZERO),
-            Some(rec) => {
+            Some(found) => {
+                let rec = found.record(&pixel.ray);
                 let scatter = rec
                     .material
                     .scatter(&pixel.ray, &rec, &mut pixel.sampler.rng);
@@ -238,7 +238,7 @@ impl<'a> Pairs<'a> {
 
     /// [`Pairs::bounce`], then the next sample if the path ended: true once the pixel's last
     /// sample is done.
-    fn advance(&self, pixel: &mut Pixel, hit: Option<HitRecord<'_, Material>>, j: u32) -> bool {
+    fn advance(&self, pixel: &mut Pixel, hit: Option<Found<'_, Material>>, j: u32) -> bool {
         let Some(color) = self.bounce(pixel, hit) else {
             return false;
         };

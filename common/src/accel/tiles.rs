@@ -144,7 +144,7 @@ mod tests {
                 Some(met) => {
                     assert!(met.len() <= MOST);
                     listed += 1;
-                    bvh.hit_among(&ray, 0.001, met)
+                    bvh.hit_among(&ray, 0.001, met).map(|f| f.record(&ray))
                 }
                 None => {
                     walked += 1;
