@@ -174,16 +174,10 @@ impl<M> Hittable for Bvh<M> {
 }
 
 impl<M> Bvh<M> {
-    /// The nearest hit in `(t_min, ∞)`, as [`Hittable::hit`] finds it, its record not made.
+    /// The nearest hit in `(t_min, t_max)`, as [`Hittable::hit`] finds it, its record not made.
     #[inline]
     #[must_use]
-    pub fn find(&self, ray: &Ray, t_min: f64) -> Option<Found<'_, M>> {
-        self.nearest(ray, t_min, f64::INFINITY)
-    }
-
-    /// The nearest hit in `(t_min, t_max)` and the sphere it is on.
-    #[inline]
-    fn nearest(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Found<'_, M>> {
+    pub fn nearest(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Found<'_, M>> {
         if self.spheres.is_empty() {
             return None;
         }
@@ -413,8 +407,8 @@ fn resume<M, S>(walk: &mut Walk<'_, '_, M, S>) -> bool {
 }
 
 /// A ray's nearest hit as the tree finds it: the sphere and the ray parameter, its record
-/// ([`Found::record`]) made by whoever needs it. Small, so two of them pass between the walks
-/// and the caller in registers rather than as two records copied through memory.
+/// ([`Found::record`]) made by whoever needs it. Small: two full records, written field by field
+/// and copied on as whole words, made each step of a pair wait for its stores to land.
 #[derive(Debug)]
 pub struct Found<'w, M> {
     /// The sphere hit.
@@ -756,8 +750,9 @@ mod tests {
             // `hit_pair` tests the boxes in `f32` where the processor can; in `f64` too.
             let stacks = [&mut Vec::new(), &mut Vec::new()];
             assert_eq!(records(bvh.pair_in_f64([&a, &b], 0.001, stacks)), expected);
-            // Found alone, without its record, too.
-            let found = [bvh.find(&a, 0.001), bvh.find(&b, 0.001)];
+            // One ray at a time, as a row's last pixel is traced, too.
+            let inf = f64::INFINITY;
+            let found = [bvh.nearest(&a, 0.001, inf), bvh.nearest(&b, 0.001, inf)];
             assert_eq!(records(found), expected);
             hits += expected.iter().filter(|e| e.is_some()).count();
             one_of_two += usize::from(expected[0].is_some() != expected[1].is_some());

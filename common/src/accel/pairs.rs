@@ -122,7 +122,7 @@ impl<'a> Pairs<'a> {
                 if stopped() {
                     return (tally.rays, tally.non_finite);
                 }
-                let hit = self.world.find(&p.ray, self.t_min);
+                let hit = self.world.nearest(&p.ray, self.t_min, f64::INFINITY);
                 if self.advance(&mut p, hit, j) {
                     break;
                 }
