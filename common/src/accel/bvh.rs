@@ -18,6 +18,7 @@
 //! only accepts hits strictly nearer than the best so far).
 
 mod build;
+mod deferred;
 mod node;
 
 use crate::accel::aabb::{Aabb, RayInverse};
@@ -27,6 +28,7 @@ use crate::book::hittable::{HitRecord, Hittable, HittableList};
 use crate::book::ray::Ray;
 use crate::book::sphere::Sphere;
 use build::{Item, build, widen};
+use deferred::Deferred;
 #[cfg(target_arch = "x86_64")]
 use node::Narrow;
 use node::{Node, WIDTH, up};
@@ -204,7 +206,7 @@ impl<M> Bvh<M> {
         ray: &Ray,
         t_min: f64,
         t_max: f64,
-        stack: &mut Vec<(f32, Child)>,
+        stack: &mut Deferred,
     ) -> Option<Found<'w, M>> {
         let mut walk = Walk::new(self.root, ray, RayInverse::new(ray), t_min, t_max, stack);
         while self.step(&mut walk) {}
@@ -213,11 +215,11 @@ impl<M> Bvh<M> {
 }
 
 thread_local! {
-    /// Each thread's stacks of deferred subtrees, kept from ray to ray: no allocation per ray once
-    /// they have grown, and nothing to clear but their lengths. A ray walked alone uses the
-    /// first; two walked in turn ([`Bvh::hit_pair`]) use both.
-    static DEFERRED: std::cell::RefCell<[Vec<(f32, Child)>; 2]> =
-        const { std::cell::RefCell::new([Vec::new(), Vec::new()]) };
+    /// Each thread's stacks of deferred subtrees, kept from ray to ray: nothing to clear but
+    /// their lengths. A ray walked alone uses the first; two walked in turn
+    /// ([`Bvh::hit_pair`]) use both.
+    static DEFERRED: std::cell::RefCell<[Deferred; 2]> =
+        const { std::cell::RefCell::new([Deferred::new(), Deferred::new()]) };
 }
 
 /// A ray set up for a node's box test: in `f64` ([`RayInverse`], any ray on any processor) or
@@ -260,7 +262,7 @@ struct Walk<'w, 'r, M, S> {
     /// The node or leaf the next step visits.
     child: Child,
     /// The subtrees deferred, each with where the ray enters it (rounded down).
-    stack: &'r mut Vec<(f32, Child)>,
+    stack: &'r mut Deferred,
 }
 
 impl<'w, 'r, M, S: Slabs> Walk<'w, 'r, M, S> {
@@ -272,7 +274,7 @@ impl<'w, 'r, M, S: Slabs> Walk<'w, 'r, M, S> {
         slabs: S,
         t_min: f64,
         t_max: f64,
-        stack: &'r mut Vec<(f32, Child)>,
+        stack: &'r mut Deferred,
     ) -> Self {
         Walk {
             ray,
@@ -386,7 +388,7 @@ fn descend<M, S>(walk: &mut Walk<'_, '_, M, S>, node: &Node, hit: u32, t: &[f32;
         left &= left - 1;
         walk.stack.push((t[k], node.children[k]));
         let mut at = walk.stack.len() - 1;
-        while at > bottom && walk.stack[at - 1].0 < t[k] {
+        while at > bottom && walk.stack.entry(at - 1) < t[k] {
             walk.stack.swap(at, at - 1);
             at -= 1;
         }
@@ -546,7 +548,7 @@ impl<M> Bvh<M> {
         &'w self,
         rays: [&Ray; 2],
         t_min: f64,
-        [sa, sb]: [&mut Vec<(f32, Child)>; 2],
+        [sa, sb]: [&mut Deferred; 2],
     ) -> [Option<Found<'w, M>>; 2] {
         let [ia, ib] = rays.map(RayInverse::new);
         let mut a = Walk::new(self.root, rays[0], ia, t_min, f64::INFINITY, sa);
@@ -630,7 +632,7 @@ mod tests {
             );
             // `hit` tests the boxes in `f32` where the processor can; in `f64` it must agree.
             let portable = bvh
-                .nearest_in_f64(&ray, 0.001, f64::INFINITY, &mut Vec::new())
+                .nearest_in_f64(&ray, 0.001, f64::INFINITY, &mut Deferred::new())
                 .map(|found| found.record(&ray));
             let key = |r: &Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material, r.p));
             assert_eq!(key(&portable), key(&b));
@@ -748,7 +750,7 @@ mod tests {
             };
             assert_eq!(records(bvh.hit_pair([&a, &b], 0.001)), expected);
             // `hit_pair` tests the boxes in `f32` where the processor can; in `f64` too.
-            let stacks = [&mut Vec::new(), &mut Vec::new()];
+            let stacks = [&mut Deferred::new(), &mut Deferred::new()];
             assert_eq!(records(bvh.pair_in_f64([&a, &b], 0.001, stacks)), expected);
             // One ray at a time, as a row's last pixel is traced, too.
             let inf = f64::INFINITY;
@@ -776,7 +778,7 @@ mod tests {
     ) -> [Option<(u64, u32)>; 3] {
         let key = |r: Option<HitRecord<'_, u32>>| r.map(|r| (r.t.to_bits(), *r.material));
         let portable = bvh
-            .nearest_in_f64(ray, 0.001, f64::INFINITY, &mut Vec::new())
+            .nearest_in_f64(ray, 0.001, f64::INFINITY, &mut Deferred::new())
             .map(|found| found.record(ray));
         [
             key(list.hit(ray, 0.001, f64::INFINITY)),
@@ -837,6 +839,81 @@ mod tests {
         let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
         let rec = bvh.hit(&ray, 0.001, f64::INFINITY).unwrap();
         assert_eq!((rec.t, *rec.material), (2.0, 0));
+    }
+
+    #[test]
+    fn the_deepest_walk_the_build_allows_fits_its_stack() {
+        // By hand, the worst case the deferred stack is sized for: a chain of nodes down to the
+        // build's depth limit, each deferring seven leaves (entered farther than the chain's
+        // next node), the last deferring all eight. One more would trip `Deferred::push`.
+        let sphere = Sphere::with_material(Vec3::new(0.0, 0.0, -5.0), 1.0, 0);
+        let leaf = Aabb::around(&sphere);
+        let nearer = Aabb {
+            min: Vec3::new(-1.0, -1.0, -10.0),
+            max: Vec3::new(1.0, 1.0, -2.0),
+        };
+        let one = Child { first: 0, count: 1 };
+        let nodes: Vec<Node> = (0..MAX_DEPTH)
+            .map(|k| {
+                let mut node = Node::EMPTY;
+                for slot in 0..WIDTH {
+                    node.set(slot, one, &leaf);
+                }
+                if k + 1 < MAX_DEPTH {
+                    node.set(0, Child::inner(k + 1), &nearer);
+                }
+                node
+            })
+            .collect();
+        let bvh = Bvh {
+            nodes,
+            root: Child::inner(0),
+            spheres: vec![(sphere, 0)],
+        };
+        for ray in [
+            Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0)),
+            // Off the axis, for the `f64` walk: a direction component 0 takes it anyway.
+            Ray::new(Vec3::ZERO, Vec3::new(1e-3, 1e-3, -1.0)),
+        ] {
+            let expected = sphere.hit(&ray, 0.001, f64::INFINITY).map(|r| r.t);
+            assert!(expected.is_some());
+            assert_eq!(bvh.hit(&ray, 0.001, f64::INFINITY).map(|r| r.t), expected);
+            let walked = bvh.nearest_in_f64(&ray, 0.001, f64::INFINITY, &mut Deferred::new());
+            assert_eq!(walked.map(|f| f.t), expected);
+            let [a, b] = bvh.hit_pair([&ray, &ray], 0.001);
+            assert_eq!([a.map(|f| f.t), b.map(|f| f.t)], [expected, expected]);
+        }
+    }
+
+    #[test]
+    fn coincident_spheres_build_to_the_depth_limit_and_the_first_wins() {
+        // Every split of equal boxes costs the same (but for rounding), so the build splits
+        // on until its depth limit.
+        let spheres: Vec<_> = (0..64)
+            .map(|m| Sphere::with_material(Vec3::new(0.0, 0.0, -5.0), 1.0, m))
+            .collect();
+        let bvh = Bvh::new(spheres);
+        // The limit reached: only there does the build make a leaf of more than `MAX_LEAF`.
+        let leaves = bvh
+            .nodes
+            .iter()
+            .flat_map(|n| n.children)
+            .filter(|c| c.is_leaf());
+        assert!(leaves.map(|c| c.count as usize).max() > Some(MAX_LEAF));
+        let mut rng = pixel_rng(7, 1);
+        for _ in 0..200 {
+            let ray = Ray::new(
+                Vec3::ZERO,
+                Vec3::new(0.0, 0.0, -5.0) + 0.5 * random_unit_vector(&mut rng),
+            );
+            let rec = bvh.hit(&ray, 0.001, f64::INFINITY).unwrap();
+            assert_eq!(*rec.material, 0);
+            let [a, b] = bvh.hit_pair([&ray, &ray], 0.001);
+            assert_eq!(
+                [a, b].map(|f| f.map(|f| (f.t.to_bits(), f.sphere.material))),
+                [Some((rec.t.to_bits(), 0)); 2]
+            );
+        }
     }
 
     /// Where `ray` enters `b` within `(t_min, t_max)`, tested in `f64`.
