@@ -871,8 +871,9 @@ mod tests {
             spheres: vec![(sphere, 0)],
         };
         for ray in [
+            // Along the axis the box tests are in `f64` (a direction component is 0); off it,
+            // in `f32` where the processor can.
             Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0)),
-            // Off the axis, for the `f64` walk: a direction component 0 takes it anyway.
             Ray::new(Vec3::ZERO, Vec3::new(1e-3, 1e-3, -1.0)),
         ] {
             let expected = sphere.hit(&ray, 0.001, f64::INFINITY).map(|r| r.t);
