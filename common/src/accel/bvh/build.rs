@@ -1,5 +1,9 @@
 //! Chapter 12 (beyond the book): building the hierarchy. The surface area heuristic builds a
 //! binary tree, which is then widened to eight children a node for the traversal.
+//!
+//! The heuristic takes a full sweep: every split of the centroids sorted along each axis is
+//! costed. That is O(n log² n), a few milliseconds for thousands of spheres, so binning buys
+//! nothing here. Widening only merges levels: a ray then walks a third as many of them.
 
 use super::node::{Node, WIDTH};
 use super::{Child, MAX_DEPTH, MAX_LEAF, TRAVERSAL_COST};

@@ -297,3 +297,80 @@ mod tests {
         );
     }
 }
+
+/// Where a ray enters a box, by both tests: they agree, at the slabs' edge cases too.
+#[cfg(test)]
+mod entry {
+    use super::*;
+    use crate::book::vec3::Vec3;
+
+    /// Where `ray` enters `b` within `(t_min, t_max)`, tested in `f64`.
+    fn entry(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f32> {
+        // Unpadded: these tests' boxes are exact in `f32`.
+        let (hit, t) = Node::unpadded(&b).enter(&RayInverse::new(ray), t_min, t_max);
+        // The empty slots are missed by every ray.
+        assert_eq!(hit & !1, 0);
+        (hit & 1 != 0).then_some(t[0])
+    }
+
+    /// The same in `f32` (`None` where that test cannot take the ray or run), which must agree.
+    fn entry_narrow(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<Option<f32>> {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(narrow) = Narrow::new(ray, t_min) {
+            let (hit, t) = Node::unpadded(&b).enter_narrow(&narrow, up(t_max));
+            assert_eq!(hit & !1, 0);
+            return Some((hit & 1 != 0).then_some(t[0]));
+        }
+        None
+    }
+
+    /// Where `ray` enters `b`, the same both ways where both can test it.
+    fn entry_both(b: Aabb, ray: &Ray, t_min: f64, t_max: f64) -> Option<f32> {
+        let wide = entry(b, ray, t_min, t_max);
+        if let Some(narrow) = entry_narrow(b, ray, t_min, t_max) {
+            assert_eq!(narrow, wide, "{ray:?}");
+        }
+        wide
+    }
+
+    fn unit_box() -> Aabb {
+        Aabb {
+            min: Vec3::splat(-1.0),
+            max: Vec3::splat(1.0),
+        }
+    }
+
+    #[test]
+    fn entry_is_where_the_ray_crosses_the_first_slab() {
+        let ray = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(2.0, 0.1, 0.1));
+        assert_eq!(entry_both(unit_box(), &ray, 0.0, f64::INFINITY), Some(2.0));
+        // From inside, the entry is t_min itself (rounded down).
+        let inside = Ray::new(Vec3::ZERO, Vec3::new(0.3, -0.2, 1.0));
+        assert_eq!(
+            entry_both(unit_box(), &inside, 0.001, f64::INFINITY),
+            Some(down(0.001))
+        );
+    }
+
+    #[test]
+    fn misses_and_the_t_range_cull() {
+        let b = unit_box();
+        let away = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(-1.0, 0.1, 0.1));
+        assert!(entry_both(b, &away, 0.0, f64::INFINITY).is_none());
+        let toward = Ray::new(Vec3::new(-5.0, 0.2, 0.1), Vec3::new(1.0, 0.01, 0.01));
+        assert!(entry_both(b, &toward, 0.0, 3.9).is_none());
+        assert!(entry_both(b, &toward, 0.0, 4.1).is_some());
+        // A ray parallel to a slab and outside it is culled by that slab (in f64; the f32 test
+        // does not take rays with a zero direction component).
+        let beside = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
+        assert!(entry(b, &beside, 0.0, f64::INFINITY).is_none());
+        assert_eq!(entry_narrow(b, &beside, 0.0, f64::INFINITY), None);
+    }
+
+    #[test]
+    fn a_ray_in_a_face_plane_is_not_culled_by_that_axis() {
+        // Direction 0 in x and the origin exactly on the x = 1 face: (1 − 1)·∞ is NaN.
+        let ray = Ray::new(Vec3::new(1.0, 0.0, -5.0), Vec3::new(0.0, 0.0, 1.0));
+        assert!(entry(unit_box(), &ray, 0.0, f64::INFINITY).is_some());
+    }
+}
