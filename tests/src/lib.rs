@@ -128,10 +128,8 @@ pub fn binary(name: &str) -> std::path::PathBuf {
             .and_then(|n| n.to_str())
             .and_then(|n| n.rsplit_once('-'))
             .map(|(name, _)| name.to_owned())
-            .filter(|name| {
-                let tests = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
-                tests.join(format!("{name}.rs")).is_file()
-            });
+            // This package's test binaries (`Cargo.toml`).
+            .filter(|name| ["all", "allocation"].contains(&name.as_str()));
         let mut build = std::process::Command::new(cargo);
         build
             .current_dir(root)
