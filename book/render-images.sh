@@ -45,7 +45,7 @@ if [ -n "$checks" ]; then
 fi
 
 # The speed page shows the benchmark charts, copied from where `weekend-bench`'s `chart` writes
-# them (`cargo run --release -p weekend-bench --bin chart`, about 3 minutes).
+# them (`cargo run --release -p weekend-bench --features chart --bin chart`, about 3 minutes).
 for chart in book/src/charts/*.png; do
   cp "bench/charts/$(basename "$chart")" "$chart"
 done

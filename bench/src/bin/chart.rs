@@ -1,9 +1,9 @@
-//! `cargo run --release -p weekend-bench --bin chart [-- --quick] [--out DIR]`: speed against
-//! accuracy. For chapter 7's diffuse scene, chapter 9's glass and a small cover, renders sweeps
-//! of 1 to 1024 samples per pixel with each method, measures wall time and RMSE (linear colour)
-//! against a converged reference rendered with the exact methods, and writes `accuracy.csv`,
-//! `accuracy.{png,svg}` (error against time) and `scaling.{csv,png,svg}` (time per ray against
-//! sphere count, list against BVH). References are cached in target/weekend-bench/.
+//! `cargo run --release -p weekend-bench --features chart --bin chart [-- --quick] [--out DIR]`:
+//! speed against accuracy. For chapter 7's diffuse scene, chapter 9's glass and a small cover,
+//! renders sweeps of 1 to 1024 samples per pixel with each method, measures wall time and RMSE
+//! (linear colour) against a converged reference rendered with the exact methods, and writes
+//! `accuracy.csv`, `accuracy.{png,svg}` (error against time) and `scaling.{csv,png,svg}` (time
+//! per ray against sphere count, list against BVH). References are cached in target/weekend-bench/.
 
 use ch12_cover::Accel;
 use common::book::image::Image;

@@ -1,7 +1,8 @@
 //! The live book in a real browser: each chapter page, rendered in headless Chromium, gives the
 //! picture its chapter's binary gives for the command the page shows; the check page gives the
 //! verdict the check command gives. Run after `book/build.sh`:
-//! `cargo test -p web --release --test browser -- --ignored --nocapture` (the timings print).
+//! `cargo test -p web --release --test browser -- --ignored --nocapture` (the timings print,
+//! against release binaries; `.ci/run` leaves out `--release` and reuses the test build).
 
 mod chromium;
 mod fixtures;

@@ -21,32 +21,40 @@ pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The target folder this test binary was built in (it lives in `TARGET/release/deps`).
-fn target() -> PathBuf {
+/// The target folder this test binary was built in (it lives in `TARGET/PROFILE/deps`), the
+/// profile it was built in (`release`, or else the `test` profile) and that profile's folder.
+fn target() -> (PathBuf, &'static str, PathBuf) {
     let exe = std::env::current_exe().expect("the test's own path");
-    exe.ancestors()
-        .nth(3)
-        .expect("the test binary sits in TARGET/release/deps")
-        .to_owned()
+    let dir = exe.ancestors().nth(2).expect("TARGET/PROFILE/deps");
+    let profile = match dir.file_name().and_then(|n| n.to_str()) {
+        Some("release") => "release",
+        _ => "test",
+    };
+    let target = dir
+        .parent()
+        .expect("the test binary sits in TARGET/PROFILE/deps");
+    (target.to_owned(), profile, dir.to_owned())
 }
 
-/// The release binary `name`, built (with all the others) on first use.
+/// The binary `name`, built (with all the others) on first use, in the profile of this test:
+/// `--release` for the timings the issues quote, the `test` profile in `.ci/run`, whose
+/// `cargo test --workspace` has built it all already.
 ///
 /// `env!("CARGO_BIN_EXE_…")` names only the binaries of the test's own package, so the
-/// chapters' and the check's are built here, once, into the same target folder.
+/// chapters' and the check's are built here, once, into the same target folder. The build
+/// takes the whole workspace and names this test's own target, so that every package's
+/// features resolve as in `cargo test --workspace`, and nothing already built is compiled again.
 pub fn exe(name: &str) -> PathBuf {
     static BUILT: OnceLock<PathBuf> = OnceLock::new();
-    let release = BUILT.get_or_init(|| {
-        let target = target();
+    let built = BUILT.get_or_init(|| {
+        let (target, profile, dir) = target();
         let mut cargo = Command::new(env!("CARGO"));
         cargo
-            .args(["build", "--release", "--bins", "--manifest-path"])
+            .args(["build", "--profile", profile, "--bins", "--manifest-path"])
             .arg(root().join("Cargo.toml"))
             .arg("--target-dir")
-            .arg(&target);
-        for package in chapters().chain(["check"]) {
-            cargo.args(["-p", package]);
-        }
+            .arg(&target)
+            .args(["--workspace", "--test", "browser"]);
         let started = Instant::now();
         let status = cargo.status().expect("running cargo");
         assert!(
@@ -54,12 +62,12 @@ pub fn exe(name: &str) -> PathBuf {
             "building the chapters and the check: {status}"
         );
         eprintln!(
-            "built the chapters and the check in {:.1} s",
+            "built the chapters and the check ({profile} profile) in {:.1} s",
             started.elapsed().as_secs_f64()
         );
-        target.join("release")
+        dir
     });
-    release.join(name)
+    built.join(name)
 }
 
 /// Runs `command`, failing with its stderr unless it exits with a status in `allowed`.
