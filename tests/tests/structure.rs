@@ -172,3 +172,44 @@ fn the_checks_can_fail() {
     assert_eq!(chapter_of("book::trace"), 8);
     assert_eq!(chapter_of("book::vec3"), 2);
 }
+
+/// Whether Rust source `text` holds a test that `cargo test` would run: a `#[test]`, a test
+/// module, or a doc example.
+fn holds_tests(text: &str) -> bool {
+    text.lines().any(|line| {
+        let line = line.trim_start();
+        line.starts_with("#[test]")
+            || line.starts_with("#[cfg(test)]")
+            || (line.starts_with("///") || line.starts_with("//!"))
+                && line.trim_start_matches('/').trim_start_matches('!').trim() == "```"
+    })
+}
+
+#[test]
+fn no_test_is_written_where_it_would_not_run() {
+    // The chapters' crates turn their own tests off (their `Cargo.toml`): they are tested from
+    // `tests/`. A test written there would compile and never run.
+    let mut crates = 0;
+    for entry in fs::read_dir(root().join("chapters")).unwrap() {
+        let dir = entry.unwrap().path();
+        let manifest = fs::read_to_string(dir.join("Cargo.toml")).unwrap();
+        if !manifest.contains("test = false") {
+            continue;
+        }
+        crates += 1;
+        for file in rust_files(&dir.join("src")) {
+            let text = fs::read_to_string(&file).unwrap();
+            assert!(
+                !holds_tests(&text),
+                "{} holds a test, which its crate's `test = false` would never run",
+                file.display()
+            );
+        }
+    }
+    assert_eq!(crates, 12, "every chapter's crate turns its own tests off");
+    // And the check sees each kind of test.
+    assert!(holds_tests("#[test]\nfn f() {}"));
+    assert!(holds_tests("#[cfg(test)]\nmod tests {}"));
+    assert!(holds_tests("/// ```\n/// let x = 1;\n/// ```"));
+    assert!(!holds_tests("/// A doc line naming `code`.\nfn f() {}"));
+}

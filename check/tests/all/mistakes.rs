@@ -19,65 +19,79 @@ fn named_first(file: &[u8], scene: Option<Scene>, samples: Option<u32>, name: &s
 /// A compile-time switch, its scene and size, whether `--chapter` is given, the name expected.
 type Case = (&'static str, Scene, (u32, u32), bool, &'static str);
 
-#[test]
-fn the_c_plus_plus_programs_mistakes_are_named() {
-    // (switch, scene, size, whether --chapter is given, the name the check must give first)
-    let cases: [Case; 12] = [
-        ("LEARNER_ACNE", Scene::Ch07, (100, 50), true, "acne"),
-        ("LEARNER_NO_GAMMA", Scene::Ch07, (100, 50), true, "no-gamma"),
-        (
-            "LEARNER_LAMBERT",
-            Scene::Ch07,
-            (200, 100),
-            true,
-            "cos3-diffuse",
-        ),
-        (
-            "LEARNER_HEMISPHERE",
-            Scene::Ch07,
-            (100, 50),
-            true,
-            "hemisphere-diffuse",
-        ),
-        (
-            "LEARNER_RAW_SKY",
-            Scene::Ch08,
-            (100, 50),
-            true,
-            "sky-without-unit-vector",
-        ),
-        (
-            "LEARNER_DOUBLE_GAMMA",
-            Scene::Ch09,
-            (100, 50),
-            true,
-            "double-gamma",
-        ),
-        (
-            "LEARNER_UPSIDE_DOWN",
-            Scene::Ch09,
-            (100, 50),
-            false,
-            "upside-down",
-        ),
-        ("LEARNER_MIRRORED", Scene::Ch09, (100, 50), true, "mirrored"),
-        (
-            "LEARNER_BGR",
-            Scene::Ch08,
-            (100, 50),
-            false,
-            "channel-order",
-        ),
-        ("LEARNER_WRAP", Scene::Ch07, (100, 50), true, "wrap"),
-        // Without --chapter too: the scene is found through the wrapped sky.
-        ("LEARNER_WRAP", Scene::Ch07, (200, 100), false, "wrap"),
-        // Written as text, a full channel is 256, past maxval 255.
-        ("LEARNER_WRAP_TEXT", Scene::Ch09, (100, 50), false, "wrap"),
-    ];
-    for (n, (define, scene, (w, h), given, name)) in cases.into_iter().enumerate() {
+/// The C++ program's mistakes: (switch, scene, size, whether --chapter is given, the name the
+/// check must give first). Case n renders at seed 70 + n.
+const CASES: [Case; 12] = [
+    ("LEARNER_ACNE", Scene::Ch07, (100, 50), true, "acne"),
+    ("LEARNER_NO_GAMMA", Scene::Ch07, (100, 50), true, "no-gamma"),
+    (
+        "LEARNER_LAMBERT",
+        Scene::Ch07,
+        (200, 100),
+        true,
+        "cos3-diffuse",
+    ),
+    (
+        "LEARNER_HEMISPHERE",
+        Scene::Ch07,
+        (100, 50),
+        true,
+        "hemisphere-diffuse",
+    ),
+    (
+        "LEARNER_RAW_SKY",
+        Scene::Ch08,
+        (100, 50),
+        true,
+        "sky-without-unit-vector",
+    ),
+    (
+        "LEARNER_DOUBLE_GAMMA",
+        Scene::Ch09,
+        (100, 50),
+        true,
+        "double-gamma",
+    ),
+    (
+        "LEARNER_UPSIDE_DOWN",
+        Scene::Ch09,
+        (100, 50),
+        false,
+        "upside-down",
+    ),
+    ("LEARNER_MIRRORED", Scene::Ch09, (100, 50), true, "mirrored"),
+    (
+        "LEARNER_BGR",
+        Scene::Ch08,
+        (100, 50),
+        false,
+        "channel-order",
+    ),
+    ("LEARNER_WRAP", Scene::Ch07, (100, 50), true, "wrap"),
+    // Without --chapter too: the scene is found through the wrapped sky.
+    ("LEARNER_WRAP", Scene::Ch07, (200, 100), false, "wrap"),
+    // Written as text, a full channel is 256, past maxval 255.
+    ("LEARNER_WRAP_TEXT", Scene::Ch09, (100, 50), false, "wrap"),
+];
+
+/// Renders each of `CASES[range]` with its switch on and asserts its mistake is named first.
+fn cases_named_first(range: std::ops::Range<usize>) {
+    for n in range {
+        let (define, scene, (w, h), given, name) = CASES[n];
         let file = book_image(program_scene(scene), w, h, 100, 70 + n as u64, &[define]);
         named_first(&file, given.then_some(scene), None, name);
     }
+}
+
+// Two tests, not one, so that the test threads share the compiles and renders evenly.
+#[test]
+fn the_c_plus_plus_programs_diffuse_mistakes_are_named() {
+    cases_named_first(0..4);
+}
+
+#[test]
+fn the_c_plus_plus_programs_sky_gamma_and_pixel_mistakes_are_named() {
+    cases_named_first(4..CASES.len());
 }
 
 #[test]
