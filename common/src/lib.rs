@@ -4,12 +4,14 @@
 //! - [`plumbing`]: the command line, files, signals and the threads that run a render;
 //! - [`shards`]: one image rendered as many and averaged back;
 //! - [`museum`]: the classic mistakes, shown through the interfaces the core offers;
-//! - [`accel`]: the bounding volume hierarchy the cover is rendered with.
+//! - [`accel`]: the bounding volume hierarchy the cover is rendered with;
+//! - [`editions`]: what the later editions (v3, v4) draw differently, as data.
 //!
 //! The dependencies run one way: the core imports none of the others.
 
 pub mod accel;
 pub mod book;
+pub mod editions;
 pub mod museum;
 pub mod plumbing;
 pub mod shards;

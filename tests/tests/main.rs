@@ -18,6 +18,7 @@ mod chapters_7_to_11;
 mod command_line;
 mod cover_layout;
 mod dielectric;
+mod editions;
 mod eta;
 mod furnace;
 mod interrupt;
