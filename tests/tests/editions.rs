@@ -2,8 +2,9 @@
 //! C library itself, and the v3 and v4 covers, sphere for sphere and bit for bit, against the
 //! layouts their own programs print (`docs/editions/layouts/`).
 
+use common::book::sphere::Sphere;
 use common::book::vec3::Vec3;
-use common::editions::cover::{Ball, Surface, layout};
+use common::editions::cover::{Surface, layout};
 use common::editions::crt::{GlibcRand, MsvcRand};
 use std::path::Path;
 use std::process::Command;
@@ -14,7 +15,7 @@ fn layouts() -> std::path::PathBuf {
 }
 
 /// One sphere as the layout files print it: `index cx cy cz radius material params`.
-fn parse(line: &str) -> Ball {
+fn parse(line: &str) -> Sphere<Surface> {
     let words: Vec<&str> = line.split_whitespace().collect();
     let n = |k: usize| -> f64 { words[k].parse().unwrap_or_else(|e| panic!("{line}: {e}")) };
     let colour = || Vec3::new(n(6), n(7), n(8));
@@ -27,15 +28,11 @@ fn parse(line: &str) -> Ball {
         "dielectric" => Surface::Glass(n(6)),
         other => panic!("{line}: no material {other}"),
     };
-    Ball {
-        center: Vec3::new(n(1), n(2), n(3)),
-        radius: n(4),
-        surface,
-    }
+    Sphere::with_material(Vec3::new(n(1), n(2), n(3)), n(4), surface)
 }
 
 /// The spheres of a layout file, and the `rand()` value it says comes next.
-fn layout_file(name: &str) -> (Vec<Ball>, u32) {
+fn layout_file(name: &str) -> (Vec<Sphere<Surface>>, u32) {
     let text = std::fs::read_to_string(layouts().join(name)).unwrap();
     let balls = text
         .lines()

@@ -9,6 +9,7 @@
 //! product of two random colours, each drawn blue, green, red; a metal's albedo (blue first)
 //! before its fuzz (unlike 2016's, which drew the fuzz first).
 
+use crate::book::sphere::Sphere;
 use crate::book::vec3::{Color, Point3};
 
 /// What a sphere of the layout is made of, with the parameters the editions give it; how it
@@ -23,32 +24,11 @@ pub enum Surface {
     Glass(f64),
 }
 
-/// One sphere of the layout.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Ball {
-    /// Its centre.
-    pub center: Point3,
-    /// Its radius.
-    pub radius: f64,
-    /// What it is made of.
-    pub surface: Surface,
-}
-
-impl Ball {
-    fn new(center: Point3, radius: f64, surface: Surface) -> Ball {
-        Ball {
-            center,
-            radius,
-            surface,
-        }
-    }
-}
-
 /// The cover's spheres in the order the programs add them (the ground, the small spheres row
 /// by row, the three large ones), drawing every number from `xi` as the programs built with g++
 /// draw them.
-pub fn layout(xi: &mut impl FnMut() -> f64) -> Vec<Ball> {
-    let mut balls = vec![Ball::new(
+pub fn layout(xi: &mut impl FnMut() -> f64) -> Vec<Sphere<Surface>> {
+    let mut balls = vec![Sphere::with_material(
         Point3::new(0.0, -1000.0, 0.0),
         1000.0,
         Surface::Diffuse(Color::splat(0.5)),
@@ -73,20 +53,20 @@ pub fn layout(xi: &mut impl FnMut() -> f64) -> Vec<Ball> {
             } else {
                 Surface::Glass(1.5)
             };
-            balls.push(Ball::new(center, 0.2, surface));
+            balls.push(Sphere::with_material(center, 0.2, surface));
         }
     }
-    balls.push(Ball::new(
+    balls.push(Sphere::with_material(
         Point3::new(0.0, 1.0, 0.0),
         1.0,
         Surface::Glass(1.5),
     ));
-    balls.push(Ball::new(
+    balls.push(Sphere::with_material(
         Point3::new(-4.0, 1.0, 0.0),
         1.0,
         Surface::Diffuse(Color::new(0.4, 0.2, 0.1)),
     ));
-    balls.push(Ball::new(
+    balls.push(Sphere::with_material(
         Point3::new(4.0, 1.0, 0.0),
         1.0,
         Surface::Metal(Color::new(0.7, 0.6, 0.5), 0.0),

@@ -21,19 +21,16 @@ pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The target folder this test binary was built in (it lives in `TARGET/PROFILE/deps`), the
-/// profile it was built in (`release`, or else the `test` profile) and that profile's folder.
-fn target() -> (PathBuf, &'static str, PathBuf) {
+/// The profile folder this test binary was built in (it lives in `TARGET/PROFILE/deps`), and
+/// the profile: `release` there, else the `test` profile.
+fn profile() -> (PathBuf, &'static str) {
     let exe = std::env::current_exe().expect("the test's own path");
     let dir = exe.ancestors().nth(2).expect("TARGET/PROFILE/deps");
     let profile = match dir.file_name().and_then(|n| n.to_str()) {
         Some("release") => "release",
         _ => "test",
     };
-    let target = dir
-        .parent()
-        .expect("the test binary sits in TARGET/PROFILE/deps");
-    (target.to_owned(), profile, dir.to_owned())
+    (dir.to_owned(), profile)
 }
 
 /// The binary `name`, built (with all the others) on first use, in the profile of this test:
@@ -47,13 +44,16 @@ fn target() -> (PathBuf, &'static str, PathBuf) {
 pub fn exe(name: &str) -> PathBuf {
     static BUILT: OnceLock<PathBuf> = OnceLock::new();
     let built = BUILT.get_or_init(|| {
-        let (target, profile, dir) = target();
+        let (dir, profile) = profile();
+        let target = dir
+            .parent()
+            .expect("the test binary sits in TARGET/PROFILE/deps");
         let mut cargo = Command::new(env!("CARGO"));
         cargo
             .args(["build", "--profile", profile, "--bins", "--manifest-path"])
             .arg(root().join("Cargo.toml"))
             .arg("--target-dir")
-            .arg(&target)
+            .arg(target)
             .args(["--workspace", "--test", "browser"]);
         let started = Instant::now();
         let status = cargo.status().expect("running cargo");
