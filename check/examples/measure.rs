@@ -53,6 +53,7 @@ fn judge(bytes: &[u8], scene: Option<Scene>) -> check::Outcome {
         &picture,
         &Request {
             scene,
+            among: None,
             samples: None,
             progress: false,
         },

@@ -19,6 +19,8 @@ use common::book::sampling::Sampler;
 use common::book::sphere::Sphere;
 use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
+use common::editions::methods::Methods;
+use common::editions::picture::StageSampler;
 use common::museum::bug::Exhibit;
 use common::plumbing::render::{RenderSettings, render};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -45,6 +47,11 @@ pub struct Variant {
     /// The camera sized for the other aspect: the image's for chapters 3 to 9 (whose view is
     /// fixed), the book's for chapters 10 to 12 (whose camera follows the image).
     pub other_aspect: bool,
+    /// A later edition's image drawn with these methods instead of its own.
+    pub methods: Option<Methods>,
+    /// A later edition's image rendered smaller than the picture (the coarse look at which
+    /// scene it is): the picture's size, whose pixels the edition's rays are counted on.
+    pub counted: Option<(u32, u32)>,
 }
 
 /// Each pixel's mean linear colour and the unbiased variance of its samples, top row first.
@@ -133,7 +140,7 @@ pub fn moments_grouped(
     let groups: Vec<[AtomicU64; 7]> = (0..cells).map(|_| Default::default()).collect();
     let sample = sampler(scene, variant, settings);
     let rendered = render(settings, |u, v, s| {
-        let c = sample.color(u, v, &mut s.rng);
+        let c = sample.color(u, v, s);
         // The pixel is the one (u, v) fall in; its samples are all drawn on one thread.
         let i = ((u * w as f64) as usize).min(w - 1);
         let j = ((v * h as f64) as usize).min(h - 1);
@@ -270,6 +277,8 @@ struct SceneSampler {
     camera: Camera,
     world: World,
     normals: HittableList<Sphere>,
+    /// A later edition's image, drawn by the editions' own sampler.
+    later: Option<StageSampler>,
 }
 
 fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSampler {
@@ -281,6 +290,18 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
     } else {
         image_aspect
     };
+    let later = scene.stage().map(|stage| {
+        let methods = variant.methods.unwrap_or(stage.methods);
+        let (w, h) = variant.counted.unwrap_or((settings.width, settings.height));
+        let own = stage.camera_aspect(w, h);
+        // The other aspect: v3's (fixed) viewport fitted to the image, v4's to the text's.
+        let aspect = match (variant.other_aspect, scene.fixed_view()) {
+            (false, _) => own,
+            (true, true) => image_aspect,
+            (true, false) => book_aspect,
+        };
+        StageSampler::with_camera_aspect(stage, methods, w, h, aspect)
+    });
     let camera = match scene {
         _ if scene.fixed_view() && variant.other_aspect => Camera::with_fov(90.0, image_aspect),
         Scene::Ch10Fov => ch10_camera::camera(ch10_camera::Scene::Fov, aspect),
@@ -305,6 +326,7 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
         camera,
         world,
         normals: ch05_normals::world(),
+        later,
     }
 }
 
@@ -332,7 +354,11 @@ impl SceneSampler {
         }
     }
 
-    fn color(&self, u: f64, v: f64, rng: &mut PixelRng) -> Color {
+    fn color(&self, u: f64, v: f64, sampler: &mut Sampler) -> Color {
+        if let Some(later) = &self.later {
+            return later.color(u, v, sampler);
+        }
+        let rng = &mut sampler.rng;
         let ray = || self.camera.get_ray(u, v);
         match self.scene {
             Scene::Ch01 => {

@@ -17,7 +17,7 @@ const SAMPLES: u32 = 8;
 /// Every scene with its distance from `picture` (mean squared difference of block means, in
 /// levels of 255), nearest first.
 #[must_use]
-pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
+pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> {
     let (w, h) = (picture.width, picture.height);
     let f = (f64::from(w) * f64::from(h) / f64::from(BLOCKS))
         .sqrt()
@@ -42,11 +42,16 @@ pub fn nearest(picture: &Picture) -> Vec<(Scene, f64)> {
     }
     // A block of a partial edge covers less than f pixels: render at the size that keeps the
     // image's aspect, which is what a block grid of w/f by h/f pixels sees.
-    let mut out: Vec<(Scene, f64)> = Scene::ALL
+    let scenes = among.map_or_else(Scene::every, <[Scene]>::to_vec);
+    let mut out: Vec<(Scene, f64)> = scenes
         .into_iter()
         .map(|scene| {
             let settings = chapters::settings(scene, sw, sh, SAMPLES, SEED).jittered(SAMPLES);
-            let m = chapters::moments(scene, Variant::default(), &settings);
+            let variant = Variant {
+                counted: Some((w, h)),
+                ..Variant::default()
+            };
+            let m = chapters::moments(scene, variant, &settings);
             let enc = Encoding {
                 maxval: 255,
                 ..book_encoding(scene, 255)

@@ -22,15 +22,42 @@ pub struct Encoding {
     pub wrap: bool,
     /// The file's largest level.
     pub maxval: u32,
+    /// The quantiser.
+    pub quantiser: Quantiser,
+}
+
+/// How a gamma-encoded channel c in [0, 1] becomes a level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Quantiser {
+    /// 2016's `int(255.99 · c)`: maxval + 0.99.
+    #[default]
+    Book,
+    /// The later editions' first images, `int(255.999 · c)`: maxval + 0.999.
+    Fine,
+    /// The later editions' `int(256 · clamp(c, 0, 0.999))`: maxval + 1, at most maxval.
+    Clamped,
 }
 
 impl Encoding {
-    /// The scale of the quantiser: maxval + 0.99, or 256 for the wrapping mistake.
+    /// The scale of the quantiser: maxval + 0.99 (or the editions' own), or 256 for the
+    /// wrapping mistake.
     fn scale(self) -> f64 {
+        let m = f64::from(self.maxval);
+        match (self.wrap, self.quantiser) {
+            (true, _) => 256.0,
+            (false, Quantiser::Book) => m + 0.99,
+            (false, Quantiser::Fine) => m + 0.999,
+            (false, Quantiser::Clamped) => m + 1.0,
+        }
+    }
+
+    /// The level of a full channel short of the scale: its fraction (0.99 for the book's).
+    fn full_fraction(self) -> f64 {
+        let s = self.scale();
         if self.wrap {
-            256.0
+            s - s.floor()
         } else {
-            f64::from(self.maxval) + 0.99
+            s - s.floor().min(f64::from(self.maxval))
         }
     }
 
@@ -59,8 +86,10 @@ impl Encoding {
         let q = (self.scale() * self.curve(c)).floor();
         if self.wrap && q >= 256.0 {
             q - 256.0
-        } else {
+        } else if self.wrap {
             q
+        } else {
+            q.min(f64::from(self.maxval))
         }
     }
 }
@@ -190,7 +219,7 @@ pub fn level_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let scale = encoding.scale();
     let top = if encoding.wrap { 256 } else { encoding.maxval };
     let level_of = |c: f64| scale * encoding.curve(c.clamp(0.0, 1.0));
-    let lo = level_of(mu - 6.0 * sd).floor().max(0.0) as u32;
+    let lo = (level_of(mu - 6.0 * sd).floor().max(0.0) as u32).min(top);
     let hi = (level_of(mu + 6.0 * sd).ceil() as u32).min(top);
     // Spread over many levels, the quantiser is as good as continuous (its error in the mean
     // falls like exp(-2π²σ²) with the spread σ in levels).
@@ -276,7 +305,7 @@ fn smooth_moments(mu: f64, sd: f64, encoding: Encoding) -> (f64, f64) {
     let black = 1.0 - upper_tail(-mu / sd);
     let full = upper_tail((if encoding.wrap { FULL } else { 1.0 } - mu) / sd);
     let inside = (1.0 - black - full).max(0.0);
-    let fraction = 0.5 * inside + (scale - scale.floor()) * full;
+    let fraction = 0.5 * inside + encoding.full_fraction() * full;
     let (mut mean, var) = (e - fraction, (e2 - e * e).max(0.0) + inside / 12.0);
     if encoding.wrap {
         // A full channel is written as 0.
@@ -317,6 +346,7 @@ mod tests {
         power: 0.5,
         wrap: false,
         maxval: 255,
+        quantiser: Quantiser::Book,
     };
 
     #[test]

@@ -326,7 +326,8 @@ pub fn judge_exact(picture: &Picture, e: &Expected, tolerance: f64) -> Judgement
     };
     Judgement {
         pass,
-        score: score / channels,
+        // The one-level differences break ties between pictures none differs from by more.
+        score: (score + 1e-3 * off_by_one as f64) / channels,
         figure,
         worst,
     }

@@ -13,6 +13,7 @@ pub mod detect;
 pub mod diff;
 pub mod expect;
 pub mod judge;
+pub mod later;
 pub mod mistake;
 pub mod noise;
 pub mod report;
@@ -30,6 +31,11 @@ const TRIED: usize = 3;
 #[must_use]
 pub fn check(picture: &Picture, request: &Request) -> Outcome {
     let mut outcome = check_levels(picture, request);
+    if let Some(stage) = outcome.scene.stage() {
+        let first = outcome.explained.first().map(|r| r.mistake.name);
+        let notes = later::notes(stage, outcome.matches, first);
+        outcome.notes.extend(notes);
+    }
     if picture.past_maxval > 0 {
         past_maxval(&mut outcome, picture);
     }
@@ -71,9 +77,10 @@ fn past_maxval(outcome: &mut Outcome, picture: &Picture) {
 
 /// Checks `picture`'s levels, as [`check`] does, leaving aside values past its maxval.
 fn check_levels(picture: &Picture, request: &Request) -> Outcome {
-    let near = detect::nearest(picture);
+    let near = detect::nearest(picture, request.among.as_deref());
     let best = near[0];
     let looks_like = |s: Scene| match (s, s.scene_name()) {
+        (Scene::Later(_), _) => format!("this looks like {}", s.label()),
         (Scene::Ch01 | Scene::Ch02, _) => {
             "this looks like chapters 1 and 2's scene (they draw the same picture)".to_owned()
         }
@@ -94,27 +101,62 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
     // The nearest scene that matches; else the nearest a mistake explains; else the nearest.
     // The book's pictures first, each a render: the mistakes, many renders, only if none
     // matches.
+    // The unsampled scenes cost a sample a pixel: every near one is tried, not counted among
+    // the few, and of those that match the one nearest to the levels wins (v3's and v4's red
+    // spheres differ only at their edges).
     let mut begun = Vec::new();
-    for &(scene, distance) in near.iter().take(TRIED) {
-        if distance > 2.0 * best.1 + 4.0 {
+    let mut exact: Option<run::Begun<'_>> = None;
+    let mut sampled = 0;
+    for &(scene, distance) in &near {
+        if distance > 2.0 * best.1 + 4.0 || (sampled == TRIED && exact.is_some()) {
             break;
         }
+        let unsampled = scene.book_samples().is_none();
+        if !unsampled && sampled == TRIED {
+            continue;
+        }
         let b = run::begin(picture, scene, request);
+        if b.matches() && unsampled {
+            if exact.as_ref().is_none_or(|e| b.score() < e.score()) {
+                exact = Some(b);
+            }
+            continue;
+        }
         if b.matches() {
             let mut outcome = b.finish();
             outcome.notes.insert(0, looks_like(scene));
             return outcome;
         }
+        if !unsampled {
+            sampled += 1;
+        }
         begun.push(b);
     }
+    if let Some(b) = exact {
+        let mut outcome = b.finish();
+        outcome.notes.insert(0, looks_like(outcome.scene));
+        return outcome;
+    }
+    // A mistake of a scene drawn at the picture's shape explains it before one of a scene of
+    // another shape (a 2016 chapter 7 picture with the true Lambertian is also v4's Image 10
+    // written with gamma, but at 2016's size it is the 2016 reader's mistake).
+    let shaped = |o: &Outcome| {
+        let (w, h) = o.scene.book_size();
+        u64::from(w) * u64::from(picture.height) == u64::from(h) * u64::from(picture.width)
+    };
     let mut tried = Vec::new();
+    let mut explained: Option<Outcome> = None;
     for b in begun {
         let mut outcome = b.finish();
         outcome.notes.insert(0, looks_like(outcome.scene));
         if outcome.fully_explained() {
-            return outcome;
+            if shaped(&outcome) {
+                return outcome;
+            }
+            explained.get_or_insert(outcome);
+            continue;
         }
         tried.push(outcome);
     }
-    tried.swap_remove(0)
+    explained.unwrap_or_else(|| tried.swap_remove(0))
 }

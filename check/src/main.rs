@@ -1,12 +1,14 @@
 //! `check`: does my picture match the book's, and if not, which mistake is it?
 //!
-//! `cargo run --release -p check -- my-image.ppm [--chapter N [--scene NAME]] [--samples N]
-//! [--diff diff.png]`. The first line of stdout is the verdict; exit status 0 for a match, 1
+//! `cargo run --release -p check -- my-image.ppm [--chapter N [--scene NAME]] [--edition v3|v4
+//! [--chapter N | --image N]] [--samples N] [--diff diff.png]`. The first line of stdout is the verdict; exit status 0 for a match, 1
 //! for a difference, 2 for bad input (one line on stderr).
 
 use check::scene::Scene;
 use check::{Request, decode, report};
 use clap::Parser;
+use common::editions::Edition;
+use common::editions::stage;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -18,12 +20,29 @@ struct Args {
     /// Your image: PPM (P3 or P6, any maxval) or PNG (8 or 16 bits); `-` reads stdin.
     #[arg(required_unless_present = "list")]
     file: Option<PathBuf>,
-    /// The chapter you rendered, 1 to 12 [default: the one the image is closest to].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=12))]
+    /// The chapter you rendered, 1 to 12 [default: the one the image is closest to]; with
+    /// --edition, that edition's own chapter number.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=99))]
     chapter: Option<u32>,
     /// The chapter's scene, where it has several (5: single, world; 10: fov, look-at, zoom).
-    #[arg(long, requires = "chapter", value_name = "NAME")]
+    #[arg(
+        long,
+        requires = "chapter",
+        conflicts_with = "edition",
+        value_name = "NAME"
+    )]
     scene: Option<String>,
+    /// The edition you follow, v3 or v4 [default: found from the image, 2016 included].
+    #[arg(long, value_enum)]
+    edition: Option<Edition>,
+    /// With --edition: the number of the image in that edition's text.
+    #[arg(
+        long,
+        requires = "edition",
+        conflicts_with = "chapter",
+        value_name = "N"
+    )]
+    image: Option<u32>,
     /// The samples per pixel you used [default: the book's, and an estimate from the noise].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     samples: Option<u32>,
@@ -62,9 +81,33 @@ fn fail(message: &str) -> ExitCode {
 
 fn run(args: &Args) -> Result<bool, String> {
     let file = args.file.as_ref().ok_or("no image given")?;
-    let scene = match args.chapter {
-        Some(n) => Some(Scene::of_chapter(n, args.scene.as_deref())?),
-        None => None,
+    let (scene, among) = match (args.edition, args.chapter, args.image) {
+        (None, Some(n), _) if n > 12 => {
+            return Err(format!(
+                "--chapter {n}: the 2016 book's chapters are 1 to 12 (an edition's own: --edition)"
+            ));
+        }
+        (None, Some(n), _) => (Some(Scene::of_chapter(n, args.scene.as_deref())?), None),
+        (None, None, _) => (None, None),
+        (Some(e), _, Some(n)) => match stage::find(e, n) {
+            Some(s) => (Some(Scene::of_stage(s)), None),
+            None => return Err(format!("--image {n}: {}", images_of(e))),
+        },
+        (Some(e), chapter, None) => {
+            let of: Vec<Scene> = stage::all()
+                .iter()
+                .filter(|s| s.edition == e && chapter.is_none_or(|c| s.chapter_number() == c))
+                .map(Scene::of_stage)
+                .collect();
+            if of.is_empty() {
+                let c = chapter.unwrap_or(0);
+                return Err(format!(
+                    "--chapter {c}: {e} has no image in chapter {c}; {}",
+                    images_of(e)
+                ));
+            }
+            (None, Some(of))
+        }
     };
     let png = |d: &PathBuf| {
         d.extension()
@@ -82,6 +125,7 @@ fn run(args: &Args) -> Result<bool, String> {
     let picture = decode::decode(&bytes).map_err(|e| format!("{name}: {e}"))?;
     let request = Request {
         scene,
+        among,
         samples: args.samples,
         progress: true,
     };
@@ -103,4 +147,14 @@ fn run(args: &Args) -> Result<bool, String> {
         }
         _ => Ok(outcome.matches),
     }
+}
+
+/// "v4's images are 1 (chapter 2), 2 (chapter 4), …": what `--image` and `--chapter` accept.
+fn images_of(e: Edition) -> String {
+    let list: Vec<String> = stage::all()
+        .iter()
+        .filter(|s| s.edition == e)
+        .map(|s| format!("{} (chapter {})", s.image, s.chapter_number()))
+        .collect();
+    format!("{e}'s images are {}", list.join(", "))
 }

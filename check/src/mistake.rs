@@ -107,7 +107,8 @@ pub const NAMES: [(&str, &str); 19] = [
     ),
 ];
 
-fn render(name: &'static str, text: &str, variant: Variant) -> Mistake {
+/// A mistake whose picture is rendered the way `variant` says.
+pub(crate) fn render(name: &'static str, text: &str, variant: Variant) -> Mistake {
     Mistake {
         name,
         text: text.to_owned(),
@@ -126,6 +127,9 @@ fn exhibit(bug: Bug, fixed: bool) -> Variant {
 /// `maxval`, in a fixed order (the ranking sorts them).
 #[must_use]
 pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mistake> {
+    if let Some(stage) = scene.stage() {
+        return crate::later::candidates(stage, scene, width, height, maxval);
+    }
     let mut out = Vec::new();
     if scene.bounces() {
         out.push(render(

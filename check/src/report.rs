@@ -3,6 +3,8 @@
 use crate::mistake::NAMES;
 use crate::run::Outcome;
 use crate::scene::Scene;
+use common::editions::Edition;
+use common::editions::stage;
 
 /// The verdict, the first line of stdout: `FILE: matches chNN-name (...)` or
 /// `FILE: differs from chNN-name: ...`.
@@ -72,8 +74,25 @@ pub fn list() -> String {
             s.what()
         ));
     }
+    for edition in [Edition::V3, Edition::V4] {
+        out.push_str(&format!(
+            "{edition}'s images (--edition {edition} --image N):\n"
+        ));
+        for s in stage::all().iter().filter(|s| s.edition == edition) {
+            let samples = s.samples.map_or("exact".to_owned(), |n| format!("{n} spp"));
+            let (w, h) = s.size;
+            out.push_str(&format!(
+                "  --image {}: {}, {w}x{h}, {samples}; {} (ch{:02} --edition {edition} --image {})\n",
+                s.image,
+                s.caption,
+                s.section,
+                s.chapter,
+                s.image
+            ));
+        }
+    }
     out.push_str("mistakes:\n");
-    for (name, what) in NAMES {
+    for (name, what) in NAMES.iter().chain(crate::later::NAMES.iter()) {
         out.push_str(&format!("  {name}: {what}\n"));
     }
     out

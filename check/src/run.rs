@@ -2,11 +2,12 @@
 
 use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
-use crate::expect::{Encoding, Expected, expected, expected_in, expected_measured};
+use crate::expect::{Encoding, Expected, Quantiser, expected, expected_in, expected_measured};
 use crate::judge::{Judgement, judge_exact, judge_noisy};
 use crate::mistake::{self, Change, Mistake};
 use crate::noise;
 use crate::scene::Scene;
+use common::editions::stage::Levels;
 use common::plumbing::progress::{Bar, counting_bar};
 use std::collections::HashMap;
 use std::io::IsTerminal;
@@ -36,6 +37,9 @@ pub const NEAR: f64 = 2.0;
 pub struct Request {
     /// The chapter and scene, if given.
     pub scene: Option<Scene>,
+    /// The scenes to choose among when none is given (`--edition`, `--chapter` of an edition);
+    /// `None`: every scene the check knows.
+    pub among: Option<Vec<Scene>>,
     /// The samples per pixel, if given.
     pub samples: Option<u32>,
     /// Draw a progress bar (on a terminal only).
@@ -145,10 +149,16 @@ fn progress(request: &Request, renders: u64) -> Bar {
 /// The book's encoding of `scene` for a file of `maxval`.
 #[must_use]
 pub fn book_encoding(scene: Scene, maxval: u32) -> Encoding {
+    let quantiser = match scene.stage().map(|s| s.levels) {
+        None => Quantiser::Book,
+        Some(Levels::Fine) => Quantiser::Fine,
+        Some(Levels::Clamped | Levels::ClampedGamma) => Quantiser::Clamped,
+    };
     Encoding {
         power: if scene.gamma_two() { 0.5 } else { 1.0 },
         wrap: false,
         maxval,
+        quantiser,
     }
 }
 
@@ -339,6 +349,12 @@ impl Begun<'_> {
     #[must_use]
     pub fn matches(&self) -> bool {
         self.outcome.matches
+    }
+
+    /// How far the picture is from the book's (lower is nearer).
+    #[must_use]
+    pub fn score(&self) -> f64 {
+        self.outcome.book.score
     }
 
     /// Ranks the mistakes (none if the picture matches) and says what the check found.

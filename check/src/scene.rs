@@ -1,5 +1,8 @@
 //! Beyond the book: the pictures the check knows, one per chapter and scene, with the book's
-//! settings for each.
+//! settings for each, and every numbered image of the later editions (`common::editions`).
+
+use common::editions::Edition;
+use common::editions::stage::{self, Levels, Picture, Stage, View, World};
 
 /// One picture of the book.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -34,6 +37,25 @@ pub enum Scene {
     Ch11,
     /// Chapter 12: the cover.
     Ch12,
+    /// A numbered image of a later edition.
+    Later(Later),
+}
+
+/// A numbered image of a later edition, by its edition and number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Later {
+    /// The edition.
+    pub edition: Edition,
+    /// The image's number in its text.
+    pub image: u32,
+}
+
+impl Later {
+    /// Its description.
+    #[must_use]
+    pub fn stage(self) -> &'static Stage {
+        stage::find(self.edition, self.image).expect("a stage that exists")
+    }
 }
 
 impl Scene {
@@ -56,10 +78,37 @@ impl Scene {
         Scene::Ch12,
     ];
 
-    /// The chapter's number.
+    /// Every picture: the 2016 book's in chapter order, then each later edition's in its
+    /// images' order.
+    #[must_use]
+    pub fn every() -> Vec<Scene> {
+        let later = stage::all().iter().map(Scene::of_stage);
+        Scene::ALL.into_iter().chain(later).collect()
+    }
+
+    /// The scene of a later edition's image.
+    #[must_use]
+    pub fn of_stage(s: &Stage) -> Scene {
+        Scene::Later(Later {
+            edition: s.edition,
+            image: s.image,
+        })
+    }
+
+    /// The later edition's image this is, if it is one.
+    #[must_use]
+    pub fn stage(self) -> Option<&'static Stage> {
+        match self {
+            Scene::Later(l) => Some(l.stage()),
+            _ => None,
+        }
+    }
+
+    /// The chapter's number (for a later edition's image, the 2016 chapter of its stage).
     #[must_use]
     pub fn chapter(self) -> u32 {
         match self {
+            Scene::Later(l) => l.stage().chapter,
             Scene::Ch01 => 1,
             Scene::Ch02 => 2,
             Scene::Ch03 => 3,
@@ -107,9 +156,12 @@ impl Scene {
         }
     }
 
-    /// The package and scene, as the verdict names them (`ch10-camera zoom`).
+    /// The package and scene, as the verdict names them (`ch10-camera zoom`; `v4's Image 12`).
     #[must_use]
     pub fn label(self) -> String {
+        if let Some(s) = self.stage() {
+            return s.name();
+        }
         match self.scene_name() {
             Some(s) => format!("{} {s}", self.package()),
             None => self.package().to_owned(),
@@ -120,6 +172,7 @@ impl Scene {
     #[must_use]
     pub fn what(self) -> &'static str {
         match self {
+            Scene::Later(l) => l.stage().caption,
             Scene::Ch01 | Scene::Ch02 => "the red-green gradient",
             Scene::Ch03 => "the sky",
             Scene::Ch04 => "the red sphere",
@@ -172,6 +225,7 @@ impl Scene {
     #[must_use]
     pub fn book_size(self) -> (u32, u32) {
         match self {
+            Scene::Later(l) => l.stage().size,
             Scene::Ch12 => (1200, 800),
             _ => (200, 100),
         }
@@ -180,6 +234,9 @@ impl Scene {
     /// The book's samples per pixel, for the chapters that sample (6 on).
     #[must_use]
     pub fn book_samples(self) -> Option<u32> {
+        if let Some(s) = self.stage() {
+            return s.samples;
+        }
         match self.chapter() {
             1..=5 => None,
             12 => Some(10),
@@ -190,44 +247,70 @@ impl Scene {
     /// Whether the book writes this picture with gamma 2 (chapter 7 on); before, linear.
     #[must_use]
     pub fn gamma_two(self) -> bool {
-        self.chapter() >= 7
+        match self.stage() {
+            Some(s) => s.levels == Levels::ClampedGamma,
+            None => self.chapter() >= 7,
+        }
     }
 
     /// Whether the camera is the book's fixed 4 × 2 view (chapters 3 to 9), which does not
     /// follow the image's aspect.
     #[must_use]
     pub fn fixed_view(self) -> bool {
-        (3..=9).contains(&self.chapter())
+        match self.stage() {
+            // v3's viewport keeps the ratio it sets; v4's follows the image.
+            Some(s) => s.edition == Edition::V3,
+            None => (3..=9).contains(&self.chapter()),
+        }
     }
 
     /// Whether the scene has a camera at all (chapters 1 and 2 draw a gradient).
     #[must_use]
     pub fn has_camera(self) -> bool {
-        self.chapter() >= 3
+        match self.stage() {
+            Some(s) => !matches!(s.picture, Picture::Gradient { .. }),
+            None => self.chapter() >= 3,
+        }
     }
 
     /// Whether its surfaces scatter light (chapter 7 on).
     #[must_use]
     pub fn bounces(self) -> bool {
-        self.chapter() >= 7
+        match self.stage() {
+            Some(s) => matches!(s.picture, Picture::Traced(_)),
+            None => self.chapter() >= 7,
+        }
     }
 
     /// Whether it has metal spheres.
     #[must_use]
     pub fn has_metal(self) -> bool {
-        self.bounces() && !matches!(self, Scene::Ch07 | Scene::Ch10Fov)
+        match self.stage().map(|s| s.picture) {
+            Some(Picture::Traced(w)) => !matches!(w, World::Diffuse(_) | World::Wide),
+            Some(_) => false,
+            None => self.bounces() && !matches!(self, Scene::Ch07 | Scene::Ch10Fov),
+        }
     }
 
     /// Whether it has glass spheres.
     #[must_use]
     pub fn has_glass(self) -> bool {
-        self.has_metal() && self != Scene::Ch08
+        match self.stage().map(|s| s.picture) {
+            Some(Picture::Traced(w)) => {
+                !matches!(w, World::Diffuse(_) | World::Wide | World::Metal(..))
+            }
+            Some(_) => false,
+            None => self.has_metal() && self != Scene::Ch08,
+        }
     }
 
     /// Whether it is seen through a lens (chapter 11 on).
     #[must_use]
     pub fn has_lens(self) -> bool {
-        self.chapter() >= 11
+        match self.stage() {
+            Some(s) => matches!(s.view, View::Lens { .. }),
+            None => self.chapter() >= 11,
+        }
     }
 }
 

@@ -593,6 +593,7 @@ fn every_diff_is_what_check_draws() {
                 .map(|n| check::Scene::of_chapter(n, c.scene.as_deref()).unwrap());
             let request = check::Request {
                 scene,
+                among: None,
                 samples: c.samples,
                 progress: false,
             };

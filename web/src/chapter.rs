@@ -9,6 +9,9 @@ use common::plumbing::render::{RenderSettings, Rendered};
 /// The gamma `live`'s chapter binary writes its picture with.
 #[must_use]
 pub fn draw_gamma(live: &Live) -> Gamma {
+    if let Some(stage) = live.scene.stage() {
+        return stage.levels.gamma();
+    }
     match live.scene.chapter() {
         1..=6 => Gamma::Linear,
         _ => live
@@ -60,5 +63,10 @@ pub fn draw(live: &Live, settings: &RenderSettings) -> (Rendered, Gamma) {
             let rendered = ch12_cover::render_with(world, ch12_cover::Accel::Bvh, settings);
             (rendered, Gamma::Two)
         }
+        // A later edition's image, as `chNN --edition` renders it.
+        Scene::Later(later) => (
+            common::editions::picture::render_stage(later.stage(), settings),
+            gamma,
+        ),
     }
 }

@@ -44,6 +44,7 @@ pub fn judge(
     };
     let request = Request {
         scene,
+        among: None,
         samples,
         progress: false,
     };

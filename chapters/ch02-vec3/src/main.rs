@@ -2,6 +2,7 @@
 
 use ch02_vec3::{SIZE, render_gradient};
 use common::book::image::Gamma;
+use common::editions::flag::EditionArgs;
 use common::plumbing::cli::{self, ImageArgs};
 use std::process::ExitCode;
 
@@ -11,11 +12,17 @@ use std::process::ExitCode;
 struct Args {
     #[command(flatten)]
     image: ImageArgs<{ SIZE.0 }, { SIZE.1 }>,
+    #[command(flatten)]
+    edition: EditionArgs<2>,
 }
 
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
+        // A later edition's picture of this stage instead, if asked for (`--edition`).
+        if let Some(later) = args.edition.open_image(&args.image)? {
+            return later.run();
+        }
         let job = args.image.open()?;
         let rendered = render_gradient(&job.settings);
         job.write(&rendered, Gamma::Linear)

@@ -3,6 +3,7 @@
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, SAMPLES, SIZE, render_with};
 use common::book::image::Gamma;
+use common::editions::flag::EditionArgs;
 use common::plumbing::cli::{self, RenderArgs};
 use std::process::ExitCode;
 
@@ -12,6 +13,8 @@ use std::process::ExitCode;
 struct Args {
     #[command(flatten)]
     render: RenderArgs<{ SIZE.0 }, { SIZE.1 }, SAMPLES>,
+    #[command(flatten)]
+    edition: EditionArgs<12>,
     /// Lay the small spheres out from this seed instead of as the book's program does.
     #[arg(long, value_name = "SEED", value_parser = cli::parse_seed, allow_negative_numbers = true)]
     scene_seed: Option<u64>,
@@ -27,6 +30,10 @@ struct Args {
 // ANCHOR: main
 fn main() -> ExitCode {
     cli::main(|args: &Args| {
+        // A later edition's picture of this stage instead, if asked for (`--edition`).
+        if let Some(later) = args.edition.open_render(&args.render)? {
+            return later.run();
+        }
         let job = args.render.open()?;
         let layout = args.scene_seed.map_or(Layout::Book, Layout::Seeded);
         let world = world_on_grid(layout, args.grid);

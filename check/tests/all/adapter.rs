@@ -29,12 +29,14 @@ fn chapter(scene: Scene, s: &RenderSettings) -> Image {
             let world = ch12_cover::scene::world(Layout::Book);
             ch12_cover::render_with(world, ch12_cover::Accel::Bvh, s).image
         }
+        // What `chNN --edition` renders.
+        Scene::Later(l) => common::editions::picture::render_stage(l.stage(), s).image,
     }
 }
 
 #[test]
 fn the_adapter_renders_every_scene_as_its_chapter_does() {
-    for scene in Scene::ALL {
+    for scene in Scene::every() {
         let s = chapters::settings(scene, 12, 6, 16, 3);
         let ours = chapters::moments(scene, Variant::default(), &s);
         let theirs = chapter(scene, &s);

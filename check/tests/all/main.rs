@@ -4,6 +4,7 @@
 
 mod adapter;
 mod cli;
+mod editions;
 mod fuzz;
 mod matches;
 mod mistakes;

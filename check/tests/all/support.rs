@@ -88,6 +88,7 @@ pub fn check(bytes: &[u8], scene: Option<Scene>, samples: Option<u32>) -> Outcom
         &picture,
         &Request {
             scene,
+            among: None,
             samples,
             progress: false,
         },

@@ -10,6 +10,12 @@ pub enum Gamma {
     Linear,
     /// Square root first (gamma 2), as the book does from chapter 7.
     Two,
+    /// Beyond the 2016 book: the later editions' `int(255.999 · c)`, before their antialiasing.
+    Fine,
+    /// Beyond the 2016 book: the later editions' `int(256 · clamp(c, 0, 0.999))`, linear.
+    Clamped,
+    /// Beyond the 2016 book: the later editions' clamp after gamma 2.
+    ClampedTwo,
 }
 
 // ANCHOR: gamma
@@ -19,9 +25,23 @@ impl Gamma {
     #[must_use]
     pub fn encode(self, c: f64) -> f64 {
         match self {
-            Gamma::Linear => c,
+            Gamma::Linear | Gamma::Fine | Gamma::Clamped => c,
             // A negative channel has no square root: it is black.
-            Gamma::Two => c.max(0.0).sqrt(),
+            Gamma::Two | Gamma::ClampedTwo => c.max(0.0).sqrt(),
+        }
+    }
+
+    /// The byte a linear channel is written as: the book's [`to_byte`] after the transfer
+    /// function, or the later editions' own quantisation.
+    #[inline]
+    #[must_use]
+    pub fn byte(self, c: f64) -> u8 {
+        let e = self.encode(c);
+        let e = if e.is_nan() { 0.0 } else { e };
+        match self {
+            Gamma::Linear | Gamma::Two => to_byte(e),
+            Gamma::Fine => (255.999 * e.clamp(0.0, 1.0)) as u8,
+            Gamma::Clamped | Gamma::ClampedTwo => (256.0 * e.clamp(0.0, 0.999)) as u8,
         }
     }
 }
@@ -94,7 +114,7 @@ impl Image {
         self.pixels
             .iter()
             .flat_map(|c| [c.x, c.y, c.z])
-            .map(|c| to_byte(gamma.encode(c)))
+            .map(|c| gamma.byte(c))
             .collect()
     }
 }

@@ -475,7 +475,13 @@ impl<const W: u32, const H: u32> ImageArgs<W, H> {
     /// The job these flags ask for, at the chapter's size unless a flag says otherwise: one
     /// sample at each pixel corner, as chapters 1 to 5 take.
     pub fn open(&self) -> Result<Job, Error> {
-        let settings = self.settings()?;
+        self.open_sized(self.size())
+    }
+
+    /// The job these flags ask for at `size`, which another default than the chapter's gave
+    /// (a later edition's picture: `--edition`).
+    pub fn open_sized(&self, size: (u32, u32)) -> Result<Job, Error> {
+        let settings = self.settings(size)?;
         let output = Output::reserve(self.output.as_deref(), "--output")?;
         Ok(Job { settings, output })
     }
@@ -498,8 +504,7 @@ impl<const W: u32, const H: u32> ImageArgs<W, H> {
     }
 
     /// The render settings at the size asked for.
-    fn settings(&self) -> Result<RenderSettings, Error> {
-        let (w, h) = self.size();
+    fn settings(&self, (w, h): (u32, u32)) -> Result<RenderSettings, Error> {
         let pixels = u64::from(w) * u64::from(h);
         if pixels > MAX_PIXELS || w > MAX_SIDE || h > MAX_SIDE {
             let given = match (self.width, self.height) {

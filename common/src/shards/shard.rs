@@ -108,6 +108,9 @@ impl Record {
         let gamma = match self.gamma {
             Gamma::Linear => "linear",
             Gamma::Two => "2",
+            Gamma::Fine => "fine",
+            Gamma::Clamped => "clamped",
+            Gamma::ClampedTwo => "clamped-2",
         };
         let mut out = format!(
             "{MAGIC}\nscene: {}\ngamma: {gamma}\nsamples: {}\n",
@@ -145,7 +148,10 @@ impl Record {
                     gamma = Some(match value {
                         "linear" => Gamma::Linear,
                         "2" => Gamma::Two,
-                        _ => return Err(bad("linear or 2")),
+                        "fine" => Gamma::Fine,
+                        "clamped" => Gamma::Clamped,
+                        "clamped-2" => Gamma::ClampedTwo,
+                        _ => return Err(bad("linear, 2, fine, clamped or clamped-2")),
                     });
                 }
                 "samples" => {

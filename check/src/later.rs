@@ -1,0 +1,431 @@
+//! Beyond the book: the later editions' images in the check — the mistakes a follower of v3 or
+//! v4 can make, named in that edition's terms and sections, and the remarks a verdict on one of
+//! their images carries (another image drawing the same picture; an image that is another's
+//! mistake, as v4's Images 7 and 8 have the acne its Image 9 fixes).
+
+use crate::chapters::Variant;
+use crate::mistake::{Change, Mistake, render};
+use crate::scene::Scene;
+use common::editions::Edition;
+use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
+use common::editions::stage::{Levels, Picture, Stage, World, all};
+
+/// The names the later editions' mistakes add, with what each means, for `check --list`.
+pub const NAMES: [(&str, &str); 9] = [
+    (
+        "in-ball-diffuse",
+        "v3/v4: the diffuse bounce by normal plus a point in the unit ball (v3's first, 8.1)",
+    ),
+    (
+        "lambertian-diffuse",
+        "v3/v4: the true Lambertian (normal plus a unit vector) where the image has another bounce",
+    ),
+    (
+        "fuzz-not-absorbed",
+        "v3/v4: fuzzed reflections below the surface kept where the text absorbs them",
+    ),
+    (
+        "fuzz-absorbed",
+        "v3/v4: fuzzed reflections below the surface absorbed where the image keeps them",
+    ),
+    (
+        "fuzz-in-ball",
+        "v4: the fuzz as a point in the unit ball (v3's) where v4 adds a unit vector",
+    ),
+    (
+        "fuzz-unit-vector",
+        "v3: the fuzz as a unit vector (v4's) where v3 adds a point in the unit ball",
+    ),
+    (
+        "glass-always-refracts",
+        "v3/v4: glass that refracts even past the critical angle (the first dielectric listing)",
+    ),
+    (
+        "glass-without-schlick",
+        "v3/v4: glass that reflects only past the critical angle, without Schlick's reflectance",
+    ),
+    (
+        "glass-with-schlick",
+        "v3/v4: Schlick's reflectance where the image's glass has none yet",
+    ),
+];
+
+/// The section of `edition` where a topic is taught, by topic.
+fn section(edition: Edition, topic: &str) -> &'static str {
+    let v4 = edition == Edition::V4;
+    match topic {
+        "file" => "2.2 Creating an Image File",
+        "viewport" => "4.2 Sending Rays Into the Scene",
+        "clamp" if v4 => "8.2 Generating Pixels with Multiple Samples",
+        "clamp" => "7.2 Generating Pixels with Multiple Samples",
+        "acne" if v4 => "9.3 Fixing Shadow Acne",
+        "acne" => "8.4 Fixing Shadow Acne",
+        "gamma" if v4 => "9.5 Using Gamma Correction for Accurate Color Intensity",
+        "gamma" => "8.3 Using Gamma Correction for Accurate Color Intensity",
+        "hemisphere" if v4 => "9.1 A Simple Diffuse Material",
+        "hemisphere" => "8.6 An Alternative Diffuse Formulation",
+        "in-ball" => "8.1 A Simple Diffuse Material",
+        "lambertian" if v4 => "9.4 True Lambertian Reflection",
+        "lambertian" => "8.5 True Lambertian Reflection",
+        "fuzz" if v4 => "10.6 Fuzzy Reflection",
+        "fuzz" => "9.6 Fuzzy Reflection",
+        "snell" if v4 => "11.2 Snell's Law",
+        "snell" => "10.2 Snell's Law",
+        "tir" if v4 => "11.3 Total Internal Reflection",
+        "tir" => "10.3 Total Internal Reflection",
+        "schlick" if v4 => "11.4 Schlick Approximation",
+        _ => "10.4 Schlick Approximation",
+    }
+}
+
+fn with(methods: Methods) -> Variant {
+    Variant {
+        methods: Some(methods),
+        ..Variant::default()
+    }
+}
+
+/// Whether the world has a fuzzed metal, so the fuzz's method shows.
+fn fuzzed(world: World) -> bool {
+    match world {
+        World::Metal(left, right) => left > 0.0 || right > 0.0,
+        World::AllGlass | World::Cover(_) => true,
+        World::Diffuse(_) | World::Glass(_) | World::Wide => false,
+    }
+}
+
+/// The mistakes that could explain a picture of `stage` at `width` × `height` with levels up to
+/// `maxval`, in the edition's own terms.
+#[must_use]
+pub fn candidates(
+    stage: &Stage,
+    scene: Scene,
+    width: u32,
+    height: u32,
+    maxval: u32,
+) -> Vec<Mistake> {
+    let e = stage.edition;
+    let m = stage.methods;
+    let at = |topic| section(e, topic);
+    let mut out = Vec::new();
+    if let Picture::Traced(world) = stage.picture {
+        if m.margin {
+            let fix = if e == Edition::V4 {
+                "ignore hits nearer than 0.001: world.hit(r, interval(0.001, infinity), rec)"
+            } else {
+                "ignore hits nearer than 0.001: world.hit(r, 0.001, infinity, rec)"
+            };
+            out.push(render(
+                "acne",
+                &format!("surfaces darker and speckled (shadow acne): bounced rays hit their own surface again at t near 0; {fix} ({e}, {})", at("acne")),
+                with(Methods { margin: false, ..m }),
+            ));
+        }
+        let bounces = [
+            (
+                Bounce::Hemisphere,
+                "hemisphere-diffuse",
+                "uniform in the hemisphere about the normal",
+                "hemisphere",
+            ),
+            (
+                Bounce::Lambertian,
+                "lambertian-diffuse",
+                "the normal plus a random unit vector",
+                "lambertian",
+            ),
+            (
+                Bounce::InBall,
+                "in-ball-diffuse",
+                "the normal plus a random point in the unit ball",
+                "in-ball",
+            ),
+        ];
+        let own = bounces.iter().find(|b| b.0 == m.bounce).expect("a bounce");
+        for (bounce, name, what, topic) in bounces {
+            if bounce != m.bounce {
+                out.push(render(
+                    name,
+                    &format!(
+                        "the diffuse surfaces' shading differs: your bounce is {what} ({e}, {}); this image's is {} ({e}, {})",
+                        at(topic),
+                        own.2,
+                        at(own.3)
+                    ),
+                    with(Methods { bounce, ..m }),
+                ));
+            }
+        }
+        if fuzzed(world) && m.fuzz != Fuzz::None {
+            if m.absorbs {
+                out.push(render(
+                    "fuzz-not-absorbed",
+                    &format!("rough metal lighter: your fuzzed reflections that dip below the surface are kept; the text absorbs them, return dot(scattered.direction(), rec.normal) > 0 ({e}, {})", at("fuzz")),
+                    with(Methods { absorbs: false, ..m }),
+                ));
+            } else {
+                out.push(render(
+                    "fuzz-absorbed",
+                    "rough metal darker: your fuzzed reflections that dip below the surface are absorbed; this image's metal keeps them",
+                    with(Methods { absorbs: true, ..m }),
+                ));
+            }
+            let (fuzz, name, what) = match m.fuzz {
+                Fuzz::UnitVector => (
+                    Fuzz::InBall,
+                    "fuzz-in-ball",
+                    "fuzz times a point in the unit ball (v3's); v4 adds fuzz * random_unit_vector() to the unit reflection",
+                ),
+                _ => (
+                    Fuzz::UnitVector,
+                    "fuzz-unit-vector",
+                    "fuzz times a unit vector (v4's); v3 adds fuzz * random_in_unit_sphere()",
+                ),
+            };
+            out.push(render(
+                name,
+                &format!(
+                    "the rough metal's blur differs: your fuzz is {what} ({e}, {})",
+                    at("fuzz")
+                ),
+                with(Methods { fuzz, ..m }),
+            ));
+        }
+        if scene.has_glass() {
+            let glasses = [
+                (
+                    Glass::AlwaysRefract,
+                    "glass-always-refracts",
+                    "refracts even past the critical angle",
+                    "snell",
+                ),
+                (
+                    Glass::TotalInternalReflection,
+                    "glass-without-schlick",
+                    "reflects only past the critical angle, without Schlick's reflectance",
+                    "tir",
+                ),
+                (
+                    Glass::Schlick,
+                    "glass-with-schlick",
+                    "also reflects with Schlick's probability",
+                    "schlick",
+                ),
+            ];
+            for (glass, name, what, topic) in glasses {
+                if glass != m.glass {
+                    out.push(render(
+                        name,
+                        &format!("the glass differs: yours {what} ({e}, {}); this image's is the one of {e}'s {}", at(topic), stage.section),
+                        with(Methods { glass, ..m }),
+                    ));
+                }
+            }
+        }
+    }
+    let (bw, bh) = stage.size;
+    let other_aspect = u64::from(width) * u64::from(bh) != u64::from(height) * u64::from(bw);
+    if scene.has_camera() && other_aspect {
+        let text = if e == Edition::V3 {
+            format!(
+                "the view is fitted to your image's shape: v3's viewport_width is aspect_ratio * viewport_height, the ratio the program sets, not the image's ({e}, {})",
+                at("viewport")
+            )
+        } else {
+            format!(
+                "the picture is stretched: v4's viewport_width is viewport_height * (double(image_width)/image_height), the image's own ratio ({e}, {})",
+                at("viewport")
+            )
+        };
+        out.push(render(
+            "wrong-aspect",
+            &text,
+            Variant {
+                other_aspect: true,
+                ..Variant::default()
+            },
+        ));
+    }
+    let made = |name, text: String, change| Mistake { name, text, change };
+    if stage.levels == Levels::ClampedGamma {
+        out.push(made("no-gamma", format!("the picture is too dark: the linear colour is written without gamma; write linear_to_gamma(c) = sqrt(c) of each channel ({e}, {})", at("gamma")), Change::NoGamma));
+        out.push(made("double-gamma", format!("the picture is washed out: gamma 2 is applied twice; take one square root ({e}, {})", at("gamma")), Change::ExtraGamma));
+    } else {
+        out.push(made("early-gamma", format!("the picture is too light: gamma 2 is applied, but {e}'s Image {} is written linear; the text takes the square root from {} on", stage.image, at("gamma")), Change::ExtraGamma));
+    }
+    if maxval == 255 {
+        out.push(made("wrap", format!("full channels turn black: int(256*c) wraps past 255; clamp it to 0.999 first ({e}, {})", at("clamp")), Change::Wrap));
+    }
+    let rows = if e == Edition::V4 {
+        "write j from 0 (the top) up to image_height-1"
+    } else {
+        "write j from image_height-1 (the top) down to 0"
+    };
+    out.push(made(
+        "upside-down",
+        format!(
+            "the picture is upside down: rows are written bottom first; {rows} ({e}, {})",
+            at("file")
+        ),
+        Change::UpsideDown,
+    ));
+    out.push(made(
+        "mirrored",
+        format!(
+            "the picture is mirrored left to right: write i from 0 up to image_width-1 ({e}, {})",
+            at("file")
+        ),
+        Change::Mirrored,
+    ));
+    for order in [[2, 1, 0], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1]] {
+        let names = order.map(|k| ["r", "g", "b"][k]).join(" ");
+        out.push(made(
+            "channel-order",
+            format!(
+                "the colours are swapped: channels are written as {names}; write r g b ({e}, {})",
+                at("file")
+            ),
+            Change::Channels(order),
+        ));
+    }
+    out
+}
+
+/// `stage`'s methods with those its picture cannot show left out, so two stages that draw the
+/// same picture compare equal.
+fn shown(stage: &Stage) -> (Picture, Methods, Option<u32>, Levels, (u32, u32)) {
+    let mut m = stage.methods;
+    // 50 bounces or none: the light of a longer path is below a level.
+    if m.depth.is_none_or(|d| d >= 50) {
+        m.depth = None;
+    }
+    // Sampled, the stretch of v3's pixels moves an edge by under a pixel at the border.
+    if stage.sampled() {
+        m.pixels = Pixels::CentredV4;
+    }
+    if let Picture::Traced(world) = stage.picture {
+        if !fuzzed(world) {
+            m.fuzz = Fuzz::None;
+            m.absorbs = false;
+        }
+        if matches!(world, World::Diffuse(_) | World::Wide | World::Metal(..)) {
+            m.glass = Glass::Schlick;
+        }
+    }
+    (stage.picture, m, stage.samples, stage.levels, stage.size)
+}
+
+/// The other images (of either edition) that draw the same picture as `stage`.
+#[must_use]
+pub fn same_picture(stage: &Stage) -> Vec<&'static Stage> {
+    let key = shown(stage);
+    all()
+        .iter()
+        .filter(|s| {
+            (s.edition, s.image) != (stage.edition, stage.image)
+                && shown(s) == key
+                && s.view == stage.view
+        })
+        .collect()
+}
+
+/// The images of `stage`'s edition that are `stage` with its acne fixed (if `stage` has acne),
+/// or with acne (if it has none): the two readings of one picture.
+#[must_use]
+pub fn acne_twins(stage: &Stage) -> Vec<&'static Stage> {
+    let (picture, m, samples, levels, size) = shown(stage);
+    let flipped = (
+        picture,
+        Methods {
+            margin: !m.margin,
+            ..m
+        },
+        samples,
+        levels,
+        size,
+    );
+    all()
+        .iter()
+        .filter(|s| s.edition == stage.edition && shown(s) == flipped && s.view == stage.view)
+        .collect()
+}
+
+/// "v4's Images 7 and 8", "v3's Image 16 and v4's Image 18".
+#[must_use]
+pub fn names(stages: &[&Stage]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < stages.len() {
+        let e = stages[i].edition;
+        let numbers: Vec<String> = stages[i..]
+            .iter()
+            .take_while(|s| s.edition == e)
+            .map(|s| s.image.to_string())
+            .collect();
+        i += numbers.len();
+        let (last, rest) = numbers.split_last().expect("an image");
+        parts.push(if rest.is_empty() {
+            format!("{e}'s Image {last}")
+        } else {
+            format!("{e}'s Images {} and {last}", rest.join(", "))
+        });
+    }
+    parts.join(" and ")
+}
+
+/// The remarks for a verdict on `stage`: whether it matched, and the first mistake named.
+#[must_use]
+pub fn notes(stage: &Stage, matched: bool, first_mistake: Option<&str>) -> Vec<String> {
+    let mut out = Vec::new();
+    if matched {
+        let same = same_picture(stage);
+        if !same.is_empty() {
+            out.push(format!("{} draws the same picture", names(&same)));
+        }
+        if !stage.methods.margin && matches!(stage.picture, Picture::Traced(_)) {
+            let fixed = acne_twins(stage);
+            let by = section(stage.edition, "acne");
+            out.push(if fixed.is_empty() {
+                format!("its shadow acne is the text's own, before {by} fixes it")
+            } else {
+                format!("its shadow acne is the text's own: {} fixes it ({by}); if you meant that image, the mistake is acne", names(&fixed))
+            });
+        }
+        if let Some(p) = stage.published {
+            out.push(format!("note: {p}"));
+        }
+    } else if first_mistake == Some("acne") {
+        let mut with_acne = acne_twins(stage);
+        with_acne.sort_by_key(|s| s.image);
+        if !with_acne.is_empty() {
+            out.push(format!(
+                "it matches {}, the text's pictures before it fixes the acne",
+                names(&with_acne)
+            ));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use common::editions::stage::find;
+
+    #[test]
+    fn the_acne_images_are_one_picture_and_image_9_their_fix() {
+        let seven = find(Edition::V4, 7).unwrap();
+        assert_eq!(names(&same_picture(seven)), "v4's Image 8");
+        let fixed = acne_twins(seven);
+        assert_eq!(names(&fixed), "v4's Image 9");
+        assert_eq!(names(&acne_twins(fixed[0])), "v4's Images 7 and 8");
+    }
+
+    #[test]
+    fn the_hollow_glass_of_both_editions_is_one_picture() {
+        let v3 = find(Edition::V3, 16).unwrap();
+        assert_eq!(names(&same_picture(v3)), "v4's Image 18");
+        // The metal images differ in their fuzz: no twin.
+        assert!(same_picture(find(Edition::V4, 14).unwrap()).is_empty());
+    }
+}

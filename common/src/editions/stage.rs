@@ -1,0 +1,779 @@
+//! The editions (beyond the 2016 book): every numbered image of the v3 and v4 texts that a
+//! follower's program renders whole, described once as data: its scene, camera, methods and
+//! settings. The check, the chapters (`--edition`) and the book read them from here.
+//!
+//! Read from the texts (v3.2.3; v4 as its `release` branch, 4.0.0-alpha.1) and checked against
+//! their published pictures: `docs/editions/stages.md` has each image with its sources.
+
+use crate::book::vec3::Point3;
+use crate::editions::Edition;
+use crate::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
+
+/// What the spheres of a traced image are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum World {
+    /// The sphere on the ground, both diffuse of this albedo (the diffuse chapter).
+    Diffuse(f64),
+    /// The metal chapter's four: ground, a matte centre, metal left and right of these fuzzes.
+    Metal(f64, f64),
+    /// The first glass images: the centre and the left sphere glass, the right metal of fuzz 1.
+    AllGlass,
+    /// The glass chapter's: a blue matte centre, glass left, metal right of fuzz 0, and inside
+    /// the glass, if given, a bubble of this (negative) radius.
+    Glass(Option<f64>),
+    /// The camera chapter's first: a blue and a red sphere side by side, no ground.
+    Wide,
+    /// The final scene, its small spheres from this C library's `rand()`.
+    Cover(Rand),
+}
+
+/// Which C library's `rand()` drew the cover's small spheres.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Rand {
+    /// glibc's, as the programs built on Linux draw it.
+    Glibc,
+    /// Microsoft's, as the editions' published pictures were made.
+    Msvc,
+}
+
+/// What an image shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Picture {
+    /// The first image: red across, green down (v4) or up (v3), and a constant blue.
+    Gradient {
+        /// The constant blue.
+        blue: f64,
+        /// Whether green grows towards the top (v3) or the bottom (v4).
+        green_up: bool,
+    },
+    /// The sky alone.
+    Sky,
+    /// The red sphere, hit where the discriminant is positive, or also zero (`touching`).
+    RedSphere {
+        /// Whether a ray that touches the sphere hits it (v4: `discriminant >= 0`).
+        touching: bool,
+    },
+    /// One sphere coloured by its normal.
+    NormalSphere,
+    /// The sphere on the ground coloured by normals.
+    Normals,
+    /// A path-traced world.
+    Traced(World),
+}
+
+/// The camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum View {
+    /// At the origin looking down −z at a viewport 2 high, one unit away.
+    Fixed,
+    /// At `from`, towards `at`, up (0, 1, 0), with `vfov` degrees vertically.
+    LookAt {
+        /// The eye.
+        from: Point3,
+        /// What it looks at.
+        at: Point3,
+        /// The vertical field of view, degrees.
+        vfov: f64,
+    },
+    /// As `LookAt`, through a lens of this radius focused at `focus`.
+    Lens {
+        /// The eye (the lens's centre).
+        from: Point3,
+        /// What it looks at.
+        at: Point3,
+        /// The vertical field of view, degrees.
+        vfov: f64,
+        /// The lens's radius: v3's aperture / 2, or v4's focus · tan(defocus angle / 2).
+        radius: f64,
+        /// The distance to the plane in focus.
+        focus: f64,
+    },
+}
+
+/// How a pixel's colour becomes its level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Levels {
+    /// `int(255.999 · c)`, before antialiasing.
+    Fine,
+    /// `int(256 · clamp(c, 0, 0.999))`, linear.
+    Clamped,
+    /// The same after gamma 2 (`sqrt`).
+    ClampedGamma,
+}
+
+/// One numbered image of an edition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stage {
+    /// The edition.
+    pub edition: Edition,
+    /// Its number in the edition's text ("Image 12").
+    pub image: u32,
+    /// Its caption.
+    pub caption: &'static str,
+    /// The section it ends, in the edition's numbering.
+    pub section: &'static str,
+    /// The 2016 chapter whose lesson it belongs to (the crate that renders it with
+    /// `--edition`).
+    pub chapter: u32,
+    /// The text's image size.
+    pub size: (u32, u32),
+    /// The aspect ratio the text sets (the height is `int(width / aspect)`).
+    pub aspect: (u32, u32),
+    /// Samples per pixel (`None`: one ray through each pixel, unsampled).
+    pub samples: Option<u32>,
+    /// What it shows.
+    pub picture: Picture,
+    /// Its camera.
+    pub view: View,
+    /// Its methods.
+    pub methods: Methods,
+    /// Its levels.
+    pub levels: Levels,
+    /// Where the published picture was made by other code than its listing, what differs.
+    pub published: Option<&'static str>,
+}
+
+impl Stage {
+    /// "v4's Image 12".
+    #[must_use]
+    pub fn name(&self) -> String {
+        format!("{}'s Image {}", self.edition, self.image)
+    }
+
+    /// The width / height the camera sees at `width` × `height`: v4 the image's own, v3 the
+    /// ratio it sets (its viewport ignores the rounding of the height).
+    #[must_use]
+    pub fn camera_aspect(&self, width: u32, height: u32) -> f64 {
+        match self.edition {
+            Edition::V4 => f64::from(width) / f64::from(height),
+            Edition::V3 => f64::from(self.aspect.0) / f64::from(self.aspect.1),
+        }
+    }
+
+    /// The chapter of its edition's text it is in (the section's first number).
+    #[must_use]
+    pub fn chapter_number(&self) -> u32 {
+        let first = self.section.split('.').next().unwrap_or("");
+        first.parse().unwrap_or(0)
+    }
+
+    /// Whether the sampled methods apply (antialiasing on).
+    #[must_use]
+    pub fn sampled(&self) -> bool {
+        self.samples.is_some()
+    }
+}
+
+/// Every stage of both editions, v3's then v4's, in image order.
+#[must_use]
+pub fn all() -> &'static [Stage] {
+    &STAGES
+}
+
+/// The stage `image` of `edition`, if it renders whole.
+#[must_use]
+pub fn find(edition: Edition, image: u32) -> Option<&'static Stage> {
+    STAGES
+        .iter()
+        .find(|s| s.edition == edition && s.image == image)
+}
+
+/// The stages of `edition` in 2016's `chapter`, in image order.
+pub fn of_chapter(edition: Edition, chapter: u32) -> impl Iterator<Item = &'static Stage> {
+    STAGES
+        .iter()
+        .filter(move |s| s.edition == edition && s.chapter == chapter)
+}
+
+const V3: Methods = Methods {
+    pixels: Pixels::StretchedV3,
+    bounce: Bounce::Lambertian,
+    margin: true,
+    fuzz: Fuzz::InBall,
+    absorbs: true,
+    glass: Glass::Schlick,
+    depth: Some(50),
+};
+
+const V4: Methods = Methods {
+    pixels: Pixels::CentredV4,
+    fuzz: Fuzz::UnitVector,
+    ..V3
+};
+
+const BASE: Stage = Stage {
+    edition: Edition::V4,
+    image: 0,
+    caption: "",
+    section: "",
+    chapter: 0,
+    size: (400, 225),
+    aspect: (16, 9),
+    samples: Some(100),
+    picture: Picture::Sky,
+    view: View::Fixed,
+    methods: V4,
+    levels: Levels::ClampedGamma,
+    published: None,
+};
+
+const fn p(x: f64, y: f64, z: f64) -> Point3 {
+    Point3::new(x, y, z)
+}
+
+const COVER_V3: View = View::Lens {
+    from: p(13.0, 2.0, 3.0),
+    at: p(0.0, 0.0, 0.0),
+    vfov: 20.0,
+    radius: 0.05,
+    focus: 10.0,
+};
+
+const DISTANT: View = View::LookAt {
+    from: p(-2.0, 2.0, 1.0),
+    at: p(0.0, 0.0, -1.0),
+    vfov: 90.0,
+};
+
+const ZOOM: View = View::LookAt {
+    from: p(-2.0, 2.0, 1.0),
+    at: p(0.0, 0.0, -1.0),
+    vfov: 20.0,
+};
+
+/// An unsampled stage of `edition`: pixels by the edition's rule, `int(255.999 · c)`.
+const fn early(edition: Edition, image: u32, chapter: u32, picture: Picture) -> Stage {
+    Stage {
+        edition,
+        image,
+        chapter,
+        picture,
+        samples: None,
+        levels: Levels::Fine,
+        methods: match edition {
+            Edition::V3 => V3,
+            Edition::V4 => V4,
+        },
+        ..BASE
+    }
+}
+
+/// 27 is √27's square: v3's lens from (3, 3, 2) focuses on (0, 0, −1), √27 away.
+const V3_FOCUS: f64 = 5.196_152_422_706_632;
+
+static STAGES: [Stage; 42] = [
+    // v3.2.3
+    Stage {
+        caption: "First PPM image",
+        section: "2.2 Creating an Image File",
+        size: (256, 256),
+        aspect: (1, 1),
+        ..early(
+            Edition::V3,
+            1,
+            1,
+            Picture::Gradient {
+                blue: 0.25,
+                green_up: true,
+            },
+        )
+    },
+    Stage {
+        caption: "A blue-to-white gradient depending on ray Y coordinate",
+        section: "4.2 Sending Rays Into the Scene",
+        ..early(Edition::V3, 2, 3, Picture::Sky)
+    },
+    Stage {
+        caption: "A simple red sphere",
+        section: "5.2 Creating Our First Raytraced Image",
+        ..early(Edition::V3, 3, 4, Picture::RedSphere { touching: false })
+    },
+    Stage {
+        caption: "A sphere colored according to its normal vectors",
+        section: "6.1 Shading with Surface Normals",
+        ..early(Edition::V3, 4, 5, Picture::NormalSphere)
+    },
+    Stage {
+        caption: "Resulting render of normals-colored sphere with ground",
+        section: "6.7 Common Constants and Utility Functions",
+        ..early(Edition::V3, 5, 5, Picture::Normals)
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 6,
+        caption: "Before and after antialiasing",
+        section: "7.2 Generating Pixels with Multiple Samples",
+        chapter: 6,
+        picture: Picture::Normals,
+        methods: V3,
+        levels: Levels::Clamped,
+        published: Some(
+            "the book's picture is an 80x40 montage of two crops (Image 5's and this render's), not a whole render",
+        ),
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 7,
+        caption: "First render of a diffuse sphere",
+        section: "8.2 Limiting the Number of Child Rays",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::InBall,
+            margin: false,
+            ..V3
+        },
+        levels: Levels::Clamped,
+        published: Some(
+            "the book's picture was made with v3.2.2's strict hit test, t_min < t < t_max",
+        ),
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 8,
+        caption: "Diffuse sphere, with gamma correction",
+        section: "8.3 Using Gamma Correction for Accurate Color Intensity",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::InBall,
+            margin: false,
+            ..V3
+        },
+        published: Some(
+            "the book's picture was made with v3.2.2's strict hit test, t_min < t < t_max",
+        ),
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 9,
+        caption: "Correct rendering of Lambertian spheres",
+        section: "8.5 True Lambertian Reflection",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 10,
+        caption: "Rendering of diffuse spheres with hemispherical scattering",
+        section: "8.6 An Alternative Diffuse Formulation",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::Hemisphere,
+            ..V3
+        },
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 11,
+        caption: "Shiny metal",
+        section: "9.5 A Scene with Metal Spheres",
+        chapter: 8,
+        picture: Picture::Traced(World::Metal(0.0, 0.0)),
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 12,
+        caption: "Fuzzed metal",
+        section: "9.6 Fuzzy Reflection",
+        chapter: 8,
+        picture: Picture::Traced(World::Metal(0.3, 1.0)),
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 14,
+        caption: "Glass sphere that always refracts",
+        section: "10.2 Snell's Law",
+        chapter: 9,
+        picture: Picture::Traced(World::AllGlass),
+        methods: Methods {
+            glass: Glass::AlwaysRefract,
+            ..V3
+        },
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 15,
+        caption: "Glass sphere that sometimes refracts",
+        section: "10.3 Total Internal Reflection",
+        chapter: 9,
+        picture: Picture::Traced(World::Glass(None)),
+        methods: Methods {
+            glass: Glass::TotalInternalReflection,
+            ..V3
+        },
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 16,
+        caption: "A hollow glass sphere",
+        section: "10.5 Modeling a Hollow Glass Sphere",
+        chapter: 9,
+        picture: Picture::Traced(World::Glass(Some(-0.4))),
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 17,
+        caption: "A wide-angle view",
+        section: "11.1 Camera Viewing Geometry",
+        chapter: 10,
+        picture: Picture::Traced(World::Wide),
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 18,
+        caption: "A distant view",
+        section: "11.2 Positioning and Orienting the Camera",
+        chapter: 10,
+        picture: Picture::Traced(World::Glass(Some(-0.45))),
+        view: DISTANT,
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 19,
+        caption: "Zooming in",
+        section: "11.2 Positioning and Orienting the Camera",
+        chapter: 10,
+        picture: Picture::Traced(World::Glass(Some(-0.45))),
+        view: ZOOM,
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 20,
+        caption: "Spheres with depth-of-field",
+        section: "12.2 Generating Sample Rays",
+        chapter: 11,
+        picture: Picture::Traced(World::Glass(Some(-0.45))),
+        view: View::Lens {
+            from: p(3.0, 3.0, 2.0),
+            at: p(0.0, 0.0, -1.0),
+            vfov: 20.0,
+            radius: 1.0,
+            focus: V3_FOCUS,
+        },
+        methods: V3,
+        ..BASE
+    },
+    Stage {
+        edition: Edition::V3,
+        image: 21,
+        caption: "Final scene",
+        section: "13.1 A Final Render",
+        chapter: 12,
+        size: (1200, 800),
+        aspect: (3, 2),
+        samples: Some(500),
+        picture: Picture::Traced(World::Cover(Rand::Glibc)),
+        view: COVER_V3,
+        methods: V3,
+        published: Some(
+            "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v3's program renders 1200x675 at 10 spp",
+        ),
+        ..BASE
+    },
+    // v4, as its release branch (4.0.0-alpha.1)
+    Stage {
+        caption: "First PPM image",
+        section: "2.2 Creating an Image File",
+        size: (256, 256),
+        aspect: (1, 1),
+        ..early(
+            Edition::V4,
+            1,
+            1,
+            Picture::Gradient {
+                blue: 0.0,
+                green_up: false,
+            },
+        )
+    },
+    Stage {
+        caption: "A blue-to-white gradient depending on ray Y coordinate",
+        section: "4.2 Sending Rays Into the Scene",
+        ..early(Edition::V4, 2, 3, Picture::Sky)
+    },
+    Stage {
+        caption: "A simple red sphere",
+        section: "5.2 Creating Our First Raytraced Image",
+        ..early(Edition::V4, 3, 4, Picture::RedSphere { touching: true })
+    },
+    Stage {
+        caption: "A sphere colored according to its normal vectors",
+        section: "6.1 Shading with Surface Normals",
+        ..early(Edition::V4, 4, 5, Picture::NormalSphere)
+    },
+    Stage {
+        caption: "Resulting render of normals-colored sphere with ground",
+        section: "6.7 Common Constants and Utility Functions",
+        ..early(Edition::V4, 5, 5, Picture::Normals)
+    },
+    Stage {
+        image: 6,
+        caption: "Before and after antialiasing",
+        section: "8.2 Generating Pixels with Multiple Samples",
+        chapter: 6,
+        picture: Picture::Normals,
+        levels: Levels::Clamped,
+        published: Some(
+            "the book's picture is v3's 80x40 montage of two crops, not a whole render",
+        ),
+        ..BASE
+    },
+    Stage {
+        image: 7,
+        caption: "First render of a diffuse sphere",
+        section: "9.1 A Simple Diffuse Material",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::Hemisphere,
+            margin: false,
+            depth: None,
+            ..V4
+        },
+        levels: Levels::Clamped,
+        ..BASE
+    },
+    Stage {
+        image: 8,
+        caption: "Second render of a diffuse sphere with limited bounces",
+        section: "9.2 Limiting the Number of Child Rays",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::Hemisphere,
+            margin: false,
+            ..V4
+        },
+        levels: Levels::Clamped,
+        ..BASE
+    },
+    Stage {
+        image: 9,
+        caption: "Diffuse sphere with no shadow acne",
+        section: "9.3 Fixing Shadow Acne",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        methods: Methods {
+            bounce: Bounce::Hemisphere,
+            ..V4
+        },
+        levels: Levels::Clamped,
+        ..BASE
+    },
+    Stage {
+        image: 10,
+        caption: "Correct rendering of Lambertian spheres",
+        section: "9.4 True Lambertian Reflection",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.5)),
+        levels: Levels::Clamped,
+        ..BASE
+    },
+    Stage {
+        image: 11,
+        caption: "The gamut of our renderer so far",
+        section: "9.5 Using Gamma Correction for Accurate Color Intensity",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.1)),
+        levels: Levels::Clamped,
+        published: Some(
+            "the book's picture is a composite of five renders, at reflectance 0.1, 0.3, 0.5, 0.7 and 0.9",
+        ),
+        ..BASE
+    },
+    Stage {
+        image: 12,
+        caption: "The gamma-corrected render of two diffuse spheres",
+        section: "9.5 Using Gamma Correction for Accurate Color Intensity",
+        chapter: 7,
+        picture: Picture::Traced(World::Diffuse(0.1)),
+        published: Some(
+            "the book's picture is a composite of five renders, at reflectance 0.1, 0.3, 0.5, 0.7 and 0.9",
+        ),
+        ..BASE
+    },
+    Stage {
+        image: 13,
+        caption: "Shiny metal",
+        section: "10.5 A Scene with Metal Spheres",
+        chapter: 8,
+        picture: Picture::Traced(World::Metal(0.0, 0.0)),
+        methods: Methods {
+            fuzz: Fuzz::None,
+            absorbs: false,
+            ..V4
+        },
+        ..BASE
+    },
+    Stage {
+        image: 14,
+        caption: "Fuzzed metal",
+        section: "10.6 Fuzzy Reflection",
+        chapter: 8,
+        picture: Picture::Traced(World::Metal(0.3, 1.0)),
+        published: Some(
+            "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)",
+        ),
+        ..BASE
+    },
+    Stage {
+        image: 16,
+        caption: "Glass sphere that always refracts",
+        section: "11.2 Snell's Law",
+        chapter: 9,
+        picture: Picture::Traced(World::AllGlass),
+        methods: Methods {
+            glass: Glass::AlwaysRefract,
+            ..V4
+        },
+        published: Some(
+            "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)",
+        ),
+        ..BASE
+    },
+    Stage {
+        image: 17,
+        caption: "Glass sphere that sometimes refracts",
+        section: "11.3 Total Internal Reflection",
+        chapter: 9,
+        picture: Picture::Traced(World::Glass(None)),
+        methods: Methods {
+            glass: Glass::TotalInternalReflection,
+            ..V4
+        },
+        ..BASE
+    },
+    Stage {
+        image: 18,
+        caption: "A hollow glass sphere",
+        section: "11.5 Modeling a Hollow Glass Sphere",
+        chapter: 9,
+        picture: Picture::Traced(World::Glass(Some(-0.4))),
+        ..BASE
+    },
+    Stage {
+        image: 19,
+        caption: "A wide-angle view",
+        section: "12.1 Camera Viewing Geometry",
+        chapter: 10,
+        picture: Picture::Traced(World::Wide),
+        ..BASE
+    },
+    Stage {
+        image: 20,
+        caption: "A distant view",
+        section: "12.2 Positioning and Orienting the Camera",
+        chapter: 10,
+        picture: Picture::Traced(World::Glass(Some(-0.4))),
+        view: DISTANT,
+        ..BASE
+    },
+    Stage {
+        image: 21,
+        caption: "Zooming in",
+        section: "12.2 Positioning and Orienting the Camera",
+        chapter: 10,
+        picture: Picture::Traced(World::Glass(Some(-0.4))),
+        view: ZOOM,
+        ..BASE
+    },
+    Stage {
+        image: 22,
+        caption: "Spheres with depth-of-field",
+        section: "13.2 Generating Sample Rays",
+        chapter: 11,
+        picture: Picture::Traced(World::Glass(Some(-0.4))),
+        view: View::Lens {
+            from: p(-2.0, 2.0, 1.0),
+            at: p(0.0, 0.0, -1.0),
+            vfov: 20.0,
+            // 3.4 · tan(10° / 2).
+            radius: 0.297_461_455_988_141_6,
+            focus: 3.4,
+        },
+        ..BASE
+    },
+    Stage {
+        image: 23,
+        caption: "Final scene",
+        section: "14.1 A Final Render",
+        chapter: 12,
+        size: (1200, 675),
+        samples: Some(500),
+        picture: Picture::Traced(World::Cover(Rand::Glibc)),
+        view: View::Lens {
+            from: p(13.0, 2.0, 3.0),
+            at: p(0.0, 0.0, 0.0),
+            vfov: 20.0,
+            // 10 · tan(0.6° / 2).
+            radius: 0.052_360_356_057_001_275,
+            focus: 10.0,
+        },
+        published: Some(
+            "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v4's program renders at 10 spp with max_depth 20",
+        ),
+        ..BASE
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lens_radii_are_the_texts_angles() {
+        let radius = |s: &Stage| match s.view {
+            View::Lens { radius, focus, .. } => (radius, focus),
+            _ => panic!("no lens"),
+        };
+        let (r, f) = radius(find(Edition::V4, 22).unwrap());
+        assert!((r - f * libm::tan(5f64.to_radians())).abs() < 1e-15);
+        let (r, f) = radius(find(Edition::V4, 23).unwrap());
+        assert!((r - f * libm::tan(0.3f64.to_radians())).abs() < 1e-15);
+        let from = p(3.0, 3.0, 2.0);
+        assert!(((from - p(0.0, 0.0, -1.0)).length() - V3_FOCUS).abs() < 1e-15);
+    }
+
+    #[test]
+    fn every_stage_is_numbered_once_in_order() {
+        for edition in [Edition::V3, Edition::V4] {
+            let numbers: Vec<u32> = all()
+                .iter()
+                .filter(|s| s.edition == edition)
+                .map(|s| s.image)
+                .collect();
+            assert!(numbers.windows(2).all(|w| w[0] < w[1]), "{numbers:?}");
+            let last = *numbers.last().unwrap();
+            assert_eq!(last, if edition == Edition::V3 { 21 } else { 23 });
+        }
+        // The images that are no render: v3's and v4's glass-first picture.
+        assert!(find(Edition::V3, 13).is_none() && find(Edition::V4, 15).is_none());
+        assert!(
+            all()
+                .iter()
+                .all(|s| !s.caption.is_empty() && s.chapter >= 1)
+        );
+    }
+}

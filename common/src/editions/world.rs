@@ -1,0 +1,133 @@
+//! The editions (beyond the 2016 book): the spheres of each traced stage, in the order the
+//! editions' listings add them (the order decides only ties).
+
+use crate::book::hittable::HittableList;
+use crate::book::material::Material;
+use crate::book::sphere::Sphere;
+use crate::book::vec3::{Color, Point3};
+use crate::editions::cover::{self, Surface};
+use crate::editions::crt::{GlibcRand, MsvcRand};
+use crate::editions::stage::{Rand, World};
+
+/// The sphere on the ground, without materials: the normals images.
+#[must_use]
+pub fn on_the_ground() -> HittableList<Sphere> {
+    [
+        (Point3::new(0.0, 0.0, -1.0), 0.5),
+        (Point3::new(0.0, -100.5, -1.0), 100.0),
+    ]
+    .into_iter()
+    .map(|(c, r)| Sphere::new(c, r))
+    .collect()
+}
+
+fn ball(x: f64, y: f64, z: f64, radius: f64, material: Material) -> Sphere<Material> {
+    Sphere::with_material(Point3::new(x, y, z), radius, material)
+}
+
+/// The spheres of `world`.
+#[must_use]
+pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
+    let matte = |r, g, b| Material::lambertian(Color::new(r, g, b));
+    let ground = ball(0.0, -100.5, -1.0, 100.0, matte(0.8, 0.8, 0.0));
+    let glass = Material::dielectric(1.5);
+    let gold = |fuzz| {
+        ball(
+            1.0,
+            0.0,
+            -1.0,
+            0.5,
+            Material::metal(Color::new(0.8, 0.6, 0.2), fuzz),
+        )
+    };
+    let list = match world {
+        World::Diffuse(albedo) => on_the_ground()
+            .objects
+            .iter()
+            .map(|s| {
+                Sphere::with_material(
+                    s.center,
+                    s.radius,
+                    Material::lambertian(Color::splat(albedo)),
+                )
+            })
+            .collect(),
+        World::Metal(left, right) => vec![
+            ground,
+            ball(0.0, 0.0, -1.0, 0.5, matte(0.7, 0.3, 0.3)),
+            ball(
+                -1.0,
+                0.0,
+                -1.0,
+                0.5,
+                Material::metal(Color::splat(0.8), left),
+            ),
+            gold(right),
+        ],
+        World::AllGlass => vec![
+            ground,
+            ball(0.0, 0.0, -1.0, 0.5, glass),
+            ball(-1.0, 0.0, -1.0, 0.5, glass),
+            gold(1.0),
+        ],
+        World::Glass(bubble) => {
+            let mut list = vec![
+                ground,
+                ball(0.0, 0.0, -1.0, 0.5, matte(0.1, 0.2, 0.5)),
+                ball(-1.0, 0.0, -1.0, 0.5, glass),
+            ];
+            list.extend(bubble.map(|r| ball(-1.0, 0.0, -1.0, r, glass)));
+            list.push(gold(0.0));
+            list
+        }
+        World::Wide => {
+            let r = std::f64::consts::FRAC_PI_4.cos();
+            vec![
+                ball(-r, 0.0, -1.0, r, matte(0.0, 0.0, 1.0)),
+                ball(r, 0.0, -1.0, r, matte(1.0, 0.0, 0.0)),
+            ]
+        }
+        World::Cover(rand) => cover_spheres(rand),
+    };
+    HittableList { objects: list }
+}
+
+/// The cover's spheres from `rand`'s first numbers, `rand() / (RAND_MAX + 1.0)`.
+#[must_use]
+pub fn cover_spheres(rand: Rand) -> Vec<Sphere<Material>> {
+    let layout = match rand {
+        Rand::Glibc => {
+            let mut g = GlibcRand::new();
+            cover::layout(&mut || g.next_f64())
+        }
+        Rand::Msvc => {
+            let mut m = MsvcRand::new();
+            cover::layout(&mut || m.next_f64())
+        }
+    };
+    layout
+        .into_iter()
+        .map(|s| {
+            let material = match s.material {
+                Surface::Diffuse(albedo) => Material::lambertian(albedo),
+                Surface::Metal(albedo, fuzz) => Material::metal(albedo, fuzz),
+                Surface::Glass(index) => Material::dielectric(index),
+            };
+            Sphere::with_material(s.center, s.radius, material)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hollow_sphere_follows_its_glass_and_the_covers_have_their_counts() {
+        let w = spheres(World::Glass(Some(-0.4)));
+        assert_eq!(w.objects.len(), 5);
+        assert_eq!(w.objects[3].radius, -0.4);
+        assert_eq!(cover_spheres(Rand::Glibc).len(), 487);
+        assert_eq!(cover_spheres(Rand::Msvc).len(), 484);
+    }
+}
