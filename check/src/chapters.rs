@@ -13,7 +13,7 @@ use common::book::background::background;
 use common::book::camera::{Camera, Lens};
 use common::book::hittable::{HitRecord, Hittable, HittableList};
 use common::book::material::{Material, Scatter};
-use common::book::random::{PixelRng, random_unit_vector};
+use common::book::random::{PixelRng, random_on_hemisphere};
 use common::book::ray::Ray;
 use common::book::sampling::Sampler;
 use common::book::sphere::Sphere;
@@ -445,11 +445,9 @@ impl SceneSampler {
         if let (Bounce::Hemisphere, Material::Lambertian { albedo, .. }) =
             (self.variant.bounce, rec.material)
         {
-            let d = random_unit_vector(rng);
-            let d = if d.dot(rec.normal) < 0.0 { -d } else { d };
             return Some(Scatter {
                 attenuation: *albedo,
-                ray: Ray::new(rec.p, d),
+                ray: Ray::new(rec.p, random_on_hemisphere(rec.normal, rng)),
             });
         }
         self.variant.exhibit.scatter(ray, rec, rng)

@@ -8,7 +8,7 @@ use crate::mistake::{Change, Mistake, render};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
-use common::editions::stage::{Levels, Picture, Stage, World, all};
+use common::editions::stage::{Levels, Picture, Stage, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
 pub const NAMES: [(&str, &str); 9] = [
@@ -85,15 +85,6 @@ fn with(methods: Methods) -> Variant {
     }
 }
 
-/// Whether the world has a fuzzed metal, so the fuzz's method shows.
-fn fuzzed(world: World) -> bool {
-    match world {
-        World::Metal(left, right) => left > 0.0 || right > 0.0,
-        World::AllGlass | World::Cover(_) => true,
-        World::Diffuse(_) | World::Glass(_) | World::Wide => false,
-    }
-}
-
 /// The mistakes that could explain a picture of `stage` at `width` × `height` with levels up to
 /// `maxval`, in the edition's own terms.
 #[must_use]
@@ -156,7 +147,7 @@ pub fn candidates(
                 ));
             }
         }
-        if fuzzed(world) && m.fuzz != Fuzz::None {
+        if world.fuzzed() && m.fuzz != Fuzz::None {
             if m.absorbs {
                 out.push(render(
                     "fuzz-not-absorbed",
@@ -304,11 +295,11 @@ fn shown(stage: &Stage) -> (Picture, Methods, Option<u32>, Levels, (u32, u32)) {
         m.pixels = Pixels::CentredV4;
     }
     if let Picture::Traced(world) = stage.picture {
-        if !fuzzed(world) {
+        if !world.fuzzed() {
             m.fuzz = Fuzz::None;
             m.absorbs = false;
         }
-        if matches!(world, World::Diffuse(_) | World::Wide | World::Metal(..)) {
+        if !world.has_glass() {
             m.glass = Glass::Schlick;
         }
     }

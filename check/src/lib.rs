@@ -122,7 +122,8 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
             }
             continue;
         }
-        if b.matches() {
+        // An exact match already found is the stronger: no noisy picture matches to a level.
+        if b.matches() && exact.is_none() {
             let mut outcome = b.finish();
             outcome.notes.insert(0, looks_like(scene));
             return outcome;

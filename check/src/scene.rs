@@ -2,7 +2,7 @@
 //! settings for each, and every numbered image of the later editions (`common::editions`).
 
 use common::editions::Edition;
-use common::editions::stage::{self, Levels, Picture, Stage, View, World};
+use common::editions::stage::{self, Levels, Picture, Stage, View};
 
 /// One picture of the book.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -286,7 +286,7 @@ impl Scene {
     #[must_use]
     pub fn has_metal(self) -> bool {
         match self.stage().map(|s| s.picture) {
-            Some(Picture::Traced(w)) => !matches!(w, World::Diffuse(_) | World::Wide),
+            Some(Picture::Traced(w)) => w.has_metal(),
             Some(_) => false,
             None => self.bounces() && !matches!(self, Scene::Ch07 | Scene::Ch10Fov),
         }
@@ -296,9 +296,7 @@ impl Scene {
     #[must_use]
     pub fn has_glass(self) -> bool {
         match self.stage().map(|s| s.picture) {
-            Some(Picture::Traced(w)) => {
-                !matches!(w, World::Diffuse(_) | World::Wide | World::Metal(..))
-            }
+            Some(Picture::Traced(w)) => w.has_glass(),
             Some(_) => false,
             None => self.has_metal() && self != Scene::Ch08,
         }

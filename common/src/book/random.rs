@@ -80,6 +80,13 @@ pub fn random_unit_vector<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
 }
 // ANCHOR_END: unit_vector
 
+/// Beyond the 2016 book: a uniform direction in the hemisphere about `normal`, a unit vector
+/// turned to the normal's side (the later editions' first diffuse bounce).
+pub fn random_on_hemisphere<R: Rng + ?Sized>(normal: Vec3, rng: &mut R) -> Vec3 {
+    let d = random_unit_vector(rng);
+    if d.dot(normal) < 0.0 { -d } else { d }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -95,7 +95,7 @@ impl<const C: u32> EditionArgs<C> {
         let Some(stage) = self.stage()? else {
             return Ok(None);
         };
-        let job = image.open_sized(size(stage, image.width, image.height))?;
+        let job = image.open_sized(size(stage, image))?;
         Ok(Some(EditionJob { job, stage }))
     }
 
@@ -108,7 +108,7 @@ impl<const C: u32> EditionArgs<C> {
             return Ok(None);
         };
         let (image, noise) = (&render.image, &render.noise);
-        let mut job = image.open_sized(size(stage, image.width, image.height))?;
+        let mut job = image.open_sized(size(stage, image))?;
         if let Some(book) = stage.samples {
             job.settings.sampling = Sampling::Jittered {
                 samples: noise.samples.unwrap_or(book),
@@ -120,17 +120,11 @@ impl<const C: u32> EditionArgs<C> {
     }
 }
 
-/// The size for `stage` from the flags: as given; a width alone gets the edition's height for
-/// it (`int(width / aspect)`); a height alone the nearest width of the aspect; else the text's.
-fn size(stage: &Stage, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
-    let (a, b) = stage.aspect;
-    match (width, height) {
-        (Some(w), Some(h)) => (w, h),
+/// The size for `stage` from the flags: a width alone gets the edition's height for it
+/// (`int(width / aspect)`); otherwise as for the chapter's own picture, from the text's size.
+fn size<const W: u32, const H: u32>(stage: &Stage, image: &ImageArgs<W, H>) -> (u32, u32) {
+    match (image.width, image.height) {
         (Some(w), None) => (w, height_for(stage, w).max(1)),
-        (None, Some(h)) => {
-            let w = (u64::from(h) * u64::from(a) + u64::from(b) / 2) / u64::from(b);
-            (u32::try_from(w.max(1)).unwrap_or(u32::MAX), h)
-        }
-        (None, None) => stage.size,
+        _ => image.size_from(stage.size),
     }
 }

@@ -4,7 +4,9 @@
 
 use crate::book::hittable::HitRecord;
 use crate::book::material::{Material, Scatter, reflect, refract};
-use crate::book::random::{PixelRng, random_in_unit_sphere, random_unit_vector, uniform};
+use crate::book::random::{
+    PixelRng, random_in_unit_sphere, random_on_hemisphere, random_unit_vector, uniform,
+};
 use crate::book::ray::Ray;
 use crate::book::trace::Scattering;
 use crate::book::vec3::{Color, Vec3};
@@ -137,10 +139,7 @@ impl Methods {
     fn diffuse(self, normal: Vec3, rng: &mut PixelRng) -> Vec3 {
         match self.bounce {
             Bounce::InBall => normal + random_in_unit_sphere(rng),
-            Bounce::Hemisphere => {
-                let d = random_unit_vector(rng);
-                if d.dot(normal) > 0.0 { d } else { -d }
-            }
+            Bounce::Hemisphere => random_on_hemisphere(normal, rng),
             Bounce::Lambertian => {
                 let d = normal + random_unit_vector(rng);
                 let near_zero = [d.x, d.y, d.z].iter().all(|c| c.abs() < 1e-8);

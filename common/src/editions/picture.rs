@@ -129,7 +129,7 @@ impl StageSampler {
             (Picture::Sky, _) => background(&ray()),
             (Picture::RedSphere { touching }, _) => {
                 let ray = ray();
-                let d = discriminant(&ray);
+                let (_, _, d) = quadratic(&ray);
                 if d > 0.0 || (touching && d == 0.0) {
                     Color::new(1.0, 0.0, 0.0)
                 } else {
@@ -138,18 +138,14 @@ impl StageSampler {
             }
             (Picture::NormalSphere, _) => {
                 let ray = ray();
-                let center = Point3::new(0.0, 0.0, -1.0);
-                let oc = ray.origin - center;
-                let a = ray.direction.dot(ray.direction);
-                let b = 2.0 * oc.dot(ray.direction);
-                let d = discriminant(&ray);
+                let (a, b, d) = quadratic(&ray);
                 let t = if d < 0.0 {
                     -1.0
                 } else {
                     (-b - d.sqrt()) / (2.0 * a)
                 };
                 if t > 0.0 {
-                    let n = (ray.at(t) - center).normalize();
+                    let n = (ray.at(t) - CENTER).normalize();
                     0.5 * (n + Color::ONE)
                 } else {
                     background(&ray)
@@ -185,13 +181,16 @@ impl StageSampler {
     }
 }
 
-/// b² − 4ac for the ray and the sphere of radius ½ at (0, 0, −1).
-fn discriminant(ray: &Ray) -> f64 {
-    let oc = ray.origin - Point3::new(0.0, 0.0, -1.0);
+/// The centre of the early images' sphere, of radius ½.
+const CENTER: Point3 = Point3::new(0.0, 0.0, -1.0);
+
+/// The ray's a, b and b² − 4ac against the early images' sphere, as their listings write them.
+fn quadratic(ray: &Ray) -> (f64, f64, f64) {
+    let oc = ray.origin - CENTER;
     let a = ray.direction.dot(ray.direction);
     let b = 2.0 * oc.dot(ray.direction);
     let c = oc.dot(oc) - 0.25;
-    b * b - 4.0 * a * c
+    (a, b, b * b - 4.0 * a * c)
 }
 
 /// The edition's own settings for `stage` at `width` × `height`: one ray through each pixel

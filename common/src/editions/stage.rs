@@ -27,6 +27,30 @@ pub enum World {
     Cover(Rand),
 }
 
+impl World {
+    /// Whether it has a metal sphere.
+    #[must_use]
+    pub fn has_metal(self) -> bool {
+        !matches!(self, World::Diffuse(_) | World::Wide)
+    }
+
+    /// Whether it has a glass sphere.
+    #[must_use]
+    pub fn has_glass(self) -> bool {
+        self.has_metal() && !matches!(self, World::Metal(..))
+    }
+
+    /// Whether a metal sphere in it is fuzzed, so the fuzz's method shows.
+    #[must_use]
+    pub fn fuzzed(self) -> bool {
+        match self {
+            World::Metal(left, right) => left > 0.0 || right > 0.0,
+            World::AllGlass | World::Cover(_) => true,
+            World::Diffuse(_) | World::Glass(_) | World::Wide => false,
+        }
+    }
+}
+
 /// Which C library's `rand()` drew the cover's small spheres.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Rand {
@@ -258,7 +282,13 @@ const fn early(edition: Edition, image: u32, chapter: u32, picture: Picture) -> 
     }
 }
 
-/// 27 is √27's square: v3's lens from (3, 3, 2) focuses on (0, 0, −1), √27 away.
+/// v3's Images 7 and 8 as published.
+const STRICT_HIT: &str =
+    "the book's picture was made with v3.2.2's strict hit test, t_min < t < t_max";
+/// v4's Images 14 and 16 as published.
+const NEVER_ABSORBS: &str = "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)";
+
+/// √27: v3's lens from (3, 3, 2) focuses on (0, 0, −1), √27 away.
 const V3_FOCUS: f64 = 5.196_152_422_706_632;
 
 static STAGES: [Stage; 42] = [
@@ -325,9 +355,7 @@ static STAGES: [Stage; 42] = [
             ..V3
         },
         levels: Levels::Clamped,
-        published: Some(
-            "the book's picture was made with v3.2.2's strict hit test, t_min < t < t_max",
-        ),
+        published: Some(STRICT_HIT),
         ..BASE
     },
     Stage {
@@ -342,9 +370,7 @@ static STAGES: [Stage; 42] = [
             margin: false,
             ..V3
         },
-        published: Some(
-            "the book's picture was made with v3.2.2's strict hit test, t_min < t < t_max",
-        ),
+        published: Some(STRICT_HIT),
         ..BASE
     },
     Stage {
@@ -633,9 +659,7 @@ static STAGES: [Stage; 42] = [
         section: "10.6 Fuzzy Reflection",
         chapter: 8,
         picture: Picture::Traced(World::Metal(0.3, 1.0)),
-        published: Some(
-            "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)",
-        ),
+        published: Some(NEVER_ABSORBS),
         ..BASE
     },
     Stage {
@@ -648,9 +672,7 @@ static STAGES: [Stage; 42] = [
             glass: Glass::AlwaysRefract,
             ..V4
         },
-        published: Some(
-            "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)",
-        ),
+        published: Some(NEVER_ABSORBS),
         ..BASE
     },
     Stage {

@@ -490,6 +490,13 @@ impl<const W: u32, const H: u32> ImageArgs<W, H> {
     /// chapter's shape (`--width 300` on a 1200x800 chapter is 300x200), or the chapter's.
     #[must_use]
     pub fn size(&self) -> (u32, u32) {
+        self.size_from((W, H))
+    }
+
+    /// The size asked for as [`ImageArgs::size`] gives it, with `(w, h)` the default and the
+    /// shape a single side keeps (a later edition's picture: `--edition`).
+    #[must_use]
+    pub fn size_from(&self, (dw, dh): (u32, u32)) -> (u32, u32) {
         // Rounded to the nearest pixel, and never below one.
         let keep = |given: u32, from: u32, to: u32| {
             let scaled = (u64::from(given) * u64::from(to) + u64::from(from) / 2) / u64::from(from);
@@ -497,9 +504,9 @@ impl<const W: u32, const H: u32> ImageArgs<W, H> {
         };
         match (self.width, self.height) {
             (Some(w), Some(h)) => (w, h),
-            (Some(w), None) => (w, keep(w, W, H)),
-            (None, Some(h)) => (keep(h, H, W), h),
-            (None, None) => (W, H),
+            (Some(w), None) => (w, keep(w, dw, dh)),
+            (None, Some(h)) => (keep(h, dh, dw), h),
+            (None, None) => (dw, dh),
         }
     }
 
