@@ -21,6 +21,7 @@ use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
 use common::editions::methods::Methods;
 use common::editions::picture::StageSampler;
+use common::editions::stage::{self as later, Picture, Stage};
 use common::museum::bug::Exhibit;
 use common::plumbing::render::{RenderSettings, render};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -47,11 +48,19 @@ pub struct Variant {
     /// The camera sized for the other aspect: the image's for chapters 3 to 9 (whose view is
     /// fixed), the book's for chapters 10 to 12 (whose camera follows the image).
     pub other_aspect: bool,
+    /// Chapter 8's centre sphere with the albedo its listing prints, not its pictures' pink.
+    pub listed_albedo: bool,
+    /// A later edition's diffuse image with this reflectance, in per cent, instead of its own
+    /// (the strips of v4's gamut composites).
+    pub reflectance: Option<u8>,
     /// A later edition's image drawn with these methods instead of its own.
     pub methods: Option<Methods>,
     /// A later edition's image rendered smaller than the picture (the coarse look at which
     /// scene it is): the picture's size, whose pixels the edition's rays are counted on.
     pub counted: Option<(u32, u32)>,
+    /// With `counted`, only the picture's columns `x0..x0 + n` are rendered (a strip of a
+    /// composite), `(x0, n)`.
+    pub columns: Option<(u32, u32)>,
 }
 
 /// Each pixel's mean linear colour and the unbiased variance of its samples, top row first.
@@ -300,7 +309,14 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
             (true, true) => image_aspect,
             (true, false) => book_aspect,
         };
-        StageSampler::with_camera_aspect(stage, methods, w, h, aspect)
+        let stage = match (variant.reflectance, stage.picture) {
+            (Some(r), Picture::Traced(later::World::Diffuse(_))) => Stage {
+                picture: Picture::Traced(later::World::Diffuse(f64::from(r) / 100.0)),
+                ..*stage
+            },
+            _ => *stage,
+        };
+        StageSampler::with_camera_aspect(&stage, methods, w, h, aspect)
     });
     let camera = match scene {
         _ if scene.fixed_view() && variant.other_aspect => Camera::with_fov(90.0, image_aspect),
@@ -313,6 +329,11 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
     };
     let world = match scene {
         Scene::Ch07 => World::List(grey(&ch05_normals::world())),
+        Scene::Ch08 if variant.listed_albedo => {
+            let mut world = ch08_metal::world();
+            world.objects[0].material = Material::lambertian(ch08_metal::LISTED_ALBEDO);
+            World::List(world)
+        }
         Scene::Ch08 => World::List(ch08_metal::world()),
         Scene::Ch09 | Scene::Ch11 => World::List(ch09_dielectric::world()),
         Scene::Ch10Fov => World::List(ch10_camera::world(ch10_camera::Scene::Fov)),
@@ -356,6 +377,10 @@ impl SceneSampler {
 
     fn color(&self, u: f64, v: f64, sampler: &mut Sampler) -> Color {
         if let Some(later) = &self.later {
+            let u = match (self.variant.columns, self.variant.counted) {
+                (Some((x0, n)), Some((w, _))) => (f64::from(x0) + u * f64::from(n)) / f64::from(w),
+                _ => u,
+            };
             return later.color(u, v, sampler);
         }
         let rng = &mut sampler.rng;

@@ -3,7 +3,7 @@
 //! Every scene is rendered small (one pixel for each block of the image, a few samples each) and
 //! compared with the image's block means; the nearest scenes are then checked in full.
 
-use crate::chapters::{self, Variant};
+use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
 use crate::expect::Encoding;
 use crate::run::{SEED, book_encoding};
@@ -42,6 +42,61 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     }
     // A block of a partial edge covers less than f pixels: render at the size that keeps the
     // image's aspect, which is what a block grid of w/f by h/f pixels sees.
+    // The distance of a coarse render's moments from the picture's block means.
+    let distance = |m: &Moments, scene: Scene| -> f64 {
+        let enc = Encoding {
+            maxval: 255,
+            ..book_encoding(scene, 255)
+        };
+        // The nearest of the picture as drawn and as the image-level mistakes change it, so
+        // an upside-down or channel-swapped picture is still found.
+        let levels: Vec<[f64; 3]> = m.mean.iter().map(|c| c.map(|v| enc.level(v))).collect();
+        let mut d = f64::MAX;
+        for (rows, cols) in [(false, false), (true, false), (false, true)] {
+            for order in [
+                [0, 1, 2],
+                [2, 1, 0],
+                [0, 2, 1],
+                [1, 0, 2],
+                [1, 2, 0],
+                [2, 0, 1],
+            ] {
+                let mut sum = 0.0;
+                for y in 0..sh {
+                    for x in 0..sw {
+                        let sy = if rows { sh - 1 - y } else { y };
+                        let sx = if cols { sw - 1 - x } else { x };
+                        let ours = levels[(sy * sw + sx) as usize];
+                        let theirs = means[(y * sw + x) as usize];
+                        sum += (0..3)
+                            .map(|k| (ours[order[k]] - theirs[k]).powi(2))
+                            .sum::<f64>();
+                    }
+                }
+                d = d.min(sum);
+            }
+        }
+        // Gamma applied twice or not at all, and (in an 8-bit file) full channels wrapped.
+        let mut changed: Vec<Encoding> = [0.5, 2.0]
+            .map(|p| Encoding {
+                power: enc.power * p,
+                ..enc
+            })
+            .to_vec();
+        if picture.maxval == 255 {
+            changed.push(Encoding { wrap: true, ..enc });
+        }
+        for e in changed {
+            let sum: f64 = m
+                .mean
+                .iter()
+                .zip(&means)
+                .map(|(c, l)| (0..3).map(|k| (e.level(c[k]) - l[k]).powi(2)).sum::<f64>())
+                .sum();
+            d = d.min(sum);
+        }
+        d / (3.0 * f64::from(sw * sh))
+    };
     let scenes = among.map_or_else(Scene::every, <[Scene]>::to_vec);
     let mut out: Vec<(Scene, f64)> = scenes
         .into_iter()
@@ -51,59 +106,43 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 counted: Some((w, h)),
                 ..Variant::default()
             };
-            let m = chapters::moments(scene, variant, &settings);
-            let enc = Encoding {
-                maxval: 255,
-                ..book_encoding(scene, 255)
-            };
-            // The nearest of the picture as drawn and as the image-level mistakes change it, so
-            // an upside-down or channel-swapped picture is still found.
-            let levels: Vec<[f64; 3]> = m.mean.iter().map(|c| c.map(|v| enc.level(v))).collect();
-            let mut d = f64::MAX;
-            for (rows, cols) in [(false, false), (true, false), (false, true)] {
-                for order in [
-                    [0, 1, 2],
-                    [2, 1, 0],
-                    [0, 2, 1],
-                    [1, 0, 2],
-                    [1, 2, 0],
-                    [2, 0, 1],
-                ] {
-                    let mut sum = 0.0;
-                    for y in 0..sh {
-                        for x in 0..sw {
-                            let sy = if rows { sh - 1 - y } else { y };
-                            let sx = if cols { sw - 1 - x } else { x };
-                            let ours = levels[(sy * sw + sx) as usize];
-                            let theirs = means[(y * sw + x) as usize];
-                            sum += (0..3)
-                                .map(|k| (ours[order[k]] - theirs[k]).powi(2))
-                                .sum::<f64>();
-                        }
-                    }
-                    d = d.min(sum);
-                }
-            }
-            // Gamma applied twice or not at all, and (in an 8-bit file) full channels wrapped.
-            let mut changed: Vec<Encoding> = [0.5, 2.0]
-                .map(|p| Encoding {
-                    power: enc.power * p,
-                    ..enc
-                })
-                .to_vec();
-            if picture.maxval == 255 {
-                changed.push(Encoding { wrap: true, ..enc });
-            }
-            for e in changed {
-                let sum: f64 = m
-                    .mean
+            // As the scene's listing draws it, and as its published picture was made where
+            // that differs (v3's Images 7 and 8, v4's 14 and 16).
+            let published = scene
+                .stage()
+                .and_then(|s| s.published)
+                .and_then(|p| p.methods)
+                .map(|methods| Variant {
+                    methods: Some(methods),
+                    ..variant
+                });
+            let mut d = std::iter::once(variant)
+                .chain(published)
+                .map(|v| distance(&chapters::moments(scene, v, &settings), scene))
+                .fold(f64::MAX, f64::min);
+            // A published composite of strips (v4's gamut pictures), strip by strip.
+            if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
+                let renders: Vec<Moments> = strips
                     .iter()
-                    .zip(&means)
-                    .map(|(c, l)| (0..3).map(|k| (e.level(c[k]) - l[k]).powi(2)).sum::<f64>())
-                    .sum();
-                d = d.min(sum);
+                    .map(|&r| {
+                        let v = Variant {
+                            reflectance: Some(r),
+                            ..variant
+                        };
+                        chapters::moments(scene, v, &settings)
+                    })
+                    .collect();
+                let mut composite = renders[0].clone();
+                let strip = f64::from(w) / strips.len() as f64;
+                for (i, m) in composite.mean.iter_mut().enumerate() {
+                    // The strip of the block's centre column in the picture.
+                    let x = (i as u32 % sw) * f + f / 2;
+                    let k = ((f64::from(x) / strip) as usize).min(strips.len() - 1);
+                    *m = renders[k].mean[i];
+                }
+                d = d.min(distance(&composite, scene));
             }
-            (scene, d / (3.0 * f64::from(sw * sh)))
+            (scene, d)
         })
         .collect();
     out.sort_by(|a, b| a.1.total_cmp(&b.1));

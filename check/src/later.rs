@@ -4,14 +4,22 @@
 //! mistake, as v4's Images 7 and 8 have the acne its Image 9 fixes).
 
 use crate::chapters::Variant;
-use crate::mistake::{Change, Mistake, render};
+use crate::mistake::{Change, Mistake, render, version};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
-use common::editions::stage::{Levels, Picture, Stage, all};
+use common::editions::stage::{Levels, Picture, Published, Stage, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
-pub const NAMES: [(&str, &str); 9] = [
+pub const NAMES: [(&str, &str); 11] = [
+    (
+        "as-published",
+        "v3/v4, not a mistake: matches the way the book's own picture was made, where that is not its listing",
+    ),
+    (
+        "as-the-program",
+        "v3/v4, not a mistake: matches the author's finished program, where it differs from the listing",
+    ),
     (
         "in-ball-diffuse",
         "v3/v4: the diffuse bounce by normal plus a point in the unit ball (v3's first, 8.1)",
@@ -237,7 +245,12 @@ pub fn candidates(
             },
         ));
     }
-    let made = |name, text: String, change| Mistake { name, text, change };
+    let made = |name, text: String, change| Mistake {
+        name,
+        text,
+        change,
+        version: false,
+    };
     if stage.levels == Levels::ClampedGamma {
         out.push(made("no-gamma", format!("the picture is too dark: the linear colour is written without gamma; write linear_to_gamma(c) = sqrt(c) of each channel ({e}, {})", at("gamma")), Change::NoGamma));
         out.push(made("double-gamma", format!("the picture is washed out: gamma 2 is applied twice; take one square root ({e}, {})", at("gamma")), Change::ExtraGamma));
@@ -279,13 +292,49 @@ pub fn candidates(
             Change::Channels(order),
         ));
     }
+    versions(stage, &mut out);
     out
+}
+
+/// Adds the book's own versions of `stage` where they are not its listing's (the methods its
+/// picture was made with; its author's program), each in place of the mistake it would be.
+fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
+    let (e, m) = (stage.edition, stage.methods);
+    let mut own = Vec::new();
+    if let Some(Published {
+        note,
+        methods: Some(p),
+        ..
+    }) = stage.published
+    {
+        own.push(version(
+            "as-published",
+            &format!("the book's own version, not its listing: {note}"),
+            with(p),
+        ));
+    }
+    let program_fuzz = e == Edition::V4 && m.fuzz == Fuzz::UnitVector;
+    if let (true, Picture::Traced(world)) = (program_fuzz, stage.picture)
+        && world.fuzzed()
+    {
+        own.push(version(
+            "as-the-program",
+            "the book's own version, not its listing: v4's program's metal adds fuzz * random_in_unit_sphere() where the text adds a unit vector (src/InOneWeekend/material.h)",
+            with(Methods { fuzz: Fuzz::InBall, ..m }),
+        ));
+    }
+    out.retain(|x| !own.iter().any(|v| v.change == x.change));
+    out.extend(own);
 }
 
 /// `stage`'s methods with those its picture cannot show left out, so two stages that draw the
 /// same picture compare equal.
 fn shown(stage: &Stage) -> (Picture, Methods, Option<u32>, Levels, (u32, u32)) {
     let mut m = stage.methods;
+    // With a margin no root is ever exactly t_min: the hit test's strictness is not seen.
+    if m.margin {
+        m.inclusive = false;
+    }
     // 50 bounces or none: the light of a longer path is below a level.
     if m.depth.is_none_or(|d| d >= 50) {
         m.depth = None;
@@ -364,9 +413,15 @@ pub fn names(stages: &[&Stage]) -> String {
     parts.join(" and ")
 }
 
-/// The remarks for a verdict on `stage`: whether it matched, and the first mistake named.
+/// The remarks for a verdict on `stage`: whether it matched (`as_version`: as one of the book's
+/// own versions, which says how), and the first mistake named.
 #[must_use]
-pub fn notes(stage: &Stage, matched: bool, first_mistake: Option<&str>) -> Vec<String> {
+pub fn notes(
+    stage: &Stage,
+    matched: bool,
+    as_version: bool,
+    first_mistake: Option<&str>,
+) -> Vec<String> {
     let mut out = Vec::new();
     if matched {
         let same = same_picture(stage);
@@ -382,8 +437,8 @@ pub fn notes(stage: &Stage, matched: bool, first_mistake: Option<&str>) -> Vec<S
                 format!("its shadow acne is the text's own: {} fixes it ({by}); if you meant that image, the mistake is acne", names(&fixed))
             });
         }
-        if let Some(p) = stage.published {
-            out.push(format!("note: {p}"));
+        if let (Some(p), false) = (stage.published, as_version) {
+            out.push(format!("note: {}", p.note));
         }
     } else if first_mistake == Some("acne") {
         let mut with_acne = acne_twins(stage);

@@ -8,6 +8,7 @@
 //! transform and ranked by how well it explains the picture ([`run`]).
 
 pub mod chapters;
+pub mod composite;
 pub mod decode;
 pub mod detect;
 pub mod diff;
@@ -15,6 +16,7 @@ pub mod expect;
 pub mod judge;
 pub mod later;
 pub mod mistake;
+pub mod montage;
 pub mod noise;
 pub mod report;
 pub mod run;
@@ -31,9 +33,22 @@ const TRIED: usize = 3;
 #[must_use]
 pub fn check(picture: &Picture, request: &Request) -> Outcome {
     let mut outcome = check_levels(picture, request);
+    let mut montage = false;
+    if !outcome.matches && !outcome.fully_explained() {
+        // Two crops side by side, as the editions' Image 6 is: judged as that.
+        let among = request
+            .scene
+            .map(|s| vec![s])
+            .or_else(|| request.among.clone());
+        if let Some(found) = montage::find(picture, among.as_deref()) {
+            outcome = found.outcome();
+            montage = true;
+        }
+    }
     if let Some(stage) = outcome.scene.stage() {
         let first = outcome.explained.first().map(|r| r.mistake.name);
-        let notes = later::notes(stage, outcome.matches, first);
+        let said = outcome.version.is_some() || montage || outcome.composite;
+        let notes = later::notes(stage, outcome.matches, said, first);
         outcome.notes.extend(notes);
     }
     if picture.past_maxval > 0 {

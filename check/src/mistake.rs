@@ -37,10 +37,17 @@ pub struct Mistake {
     pub text: String,
     /// How to make its picture.
     pub change: Change,
+    /// Not a mistake but one of the book's own versions (the listing as printed where the
+    /// book's picture was made by other code): a picture it explains outright matches.
+    pub version: bool,
 }
 
 /// Every name the check may give, with what it means in general, for `check --list`.
-pub const NAMES: [(&str, &str); 19] = [
+pub const NAMES: [(&str, &str); 20] = [
+    (
+        "as-listed",
+        "not a mistake: matches the book's listing as printed where its pictures differ (chapter 8's blue centre sphere)",
+    ),
     (
         "acne",
         "the bug museum's shadow acne (t_min = 0), chapter 7",
@@ -113,6 +120,15 @@ pub(crate) fn render(name: &'static str, text: &str, variant: Variant) -> Mistak
         name,
         text: text.to_owned(),
         change: Change::Render(variant),
+        version: false,
+    }
+}
+
+/// One of the book's own versions of the picture, rendered the way `variant` says.
+pub(crate) fn version(name: &'static str, text: &str, variant: Variant) -> Mistake {
+    Mistake {
+        version: true,
+        ..render(name, text, variant)
     }
 }
 
@@ -141,6 +157,7 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
             name: "no-gamma",
             text: "the picture is too dark: the linear colour is written without gamma; write sqrt(c) of each channel (chapter 7, gamma 2)".into(),
             change: Change::NoGamma,
+            version: false,
         });
         out.push(render(
             "cos3-diffuse",
@@ -161,6 +178,16 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
             "fuzz-absorbed",
             "rough metal lighter than the book's: your fuzzed reflections that dip below the surface are drawn again; the book's metal absorbs them (chapter 8, scatter returns dot(scattered, normal) > 0)",
             exhibit(Bug::FuzzAbsorbed, true),
+        ));
+    }
+    if scene == Scene::Ch08 {
+        out.push(version(
+            "as-listed",
+            "the book's own version, not its pictures: chapter 8's listing gives the centre sphere albedo (0.1, 0.2, 0.5), a blue; the book's pictures show it pink, (0.8, 0.3, 0.3)",
+            Variant {
+                listed_albedo: true,
+                ..Variant::default()
+            },
         ));
     }
     if scene.has_glass() {
@@ -219,6 +246,7 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
             name: "double-gamma",
             text: "the picture is washed out: gamma 2 is applied twice (c to the 1/4); take one square root (chapter 7, gamma 2)".into(),
             change: Change::ExtraGamma,
+            version: false,
         });
     } else {
         out.push(Mistake {
@@ -228,6 +256,7 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
                 scene.chapter()
             ),
             change: Change::ExtraGamma,
+            version: false,
         });
     }
     if maxval == 255 {
@@ -235,17 +264,20 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
             name: "wrap",
             text: "full channels turn black: int(256*c) wraps past 255; use int(255.99*c), clamped (chapter 1)".into(),
             change: Change::Wrap,
+            version: false,
         });
     }
     out.push(Mistake {
         name: "upside-down",
         text: "the picture is upside down: rows are written bottom first; write j from ny-1 down to 0 (chapter 1)".into(),
         change: Change::UpsideDown,
+        version: false,
     });
     out.push(Mistake {
         name: "mirrored",
         text: "the picture is mirrored left to right: columns are written right to left; write i from 0 up to nx-1 (chapter 1)".into(),
         change: Change::Mirrored,
+        version: false,
     });
     for order in [[2, 1, 0], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1]] {
         let names = order.map(|k| ["r", "g", "b"][k]).join(" ");
@@ -255,6 +287,7 @@ pub fn candidates(scene: Scene, width: u32, height: u32, maxval: u32) -> Vec<Mis
                 "the colours are swapped: channels are written as {names}; write r g b (chapter 1)"
             ),
             change: Change::Channels(order),
+            version: false,
         });
     }
     out
@@ -271,6 +304,7 @@ pub fn wrap_as_text(maxval: u32) -> Mistake {
             maxval + 1
         ),
         change: Change::Wrap,
+        version: false,
     }
 }
 
@@ -289,5 +323,6 @@ pub fn samples(estimate: u32, stated: u32) -> Mistake {
             "the picture is {what} than at {stated} samples per pixel: it looks like about {estimate}; not wrong, but the book's picture uses ns = {stated} (chapter 6)"
         ),
         change: Change::Samples(estimate),
+        version: false,
     }
 }

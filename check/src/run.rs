@@ -32,6 +32,12 @@ pub const SECOND_LOOK_MOST: u32 = 128;
 /// level (a first look's distance over thousands of blocks varies by a few per cent).
 pub const NEAR: f64 = 2.0;
 
+/// A version of the book's gets its full look if its first look's distance is at most this
+/// fraction of the book's first look (measured on the published pictures that are versions,
+/// v3's Images 7 and 8 and v4's 14 and 16: 0.003 to 0.33 of it at 16 samples; a picture with
+/// another mistake is about as far from both).
+pub const VERSION_NEARER: f64 = 0.8;
+
 /// What the learner asked.
 #[derive(Clone, Debug, Default)]
 pub struct Request {
@@ -77,6 +83,11 @@ pub struct Outcome {
     pub nearest: Vec<Ranked>,
     /// The expected picture, for `--diff`.
     pub expected: Expected,
+    /// The book's own version the picture matches where it is not the listing's (the way the
+    /// book's picture was made), if that is what matched.
+    pub version: Option<Mistake>,
+    /// Whether it matched as the stage's published composite of strips.
+    pub composite: bool,
 }
 
 impl Outcome {
@@ -323,7 +334,7 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
     if let (true, Some(e)) = (disagrees, estimate) {
         notes.push(format!("your image is as noisy as about {e} spp"));
     }
-    let outcome = Outcome {
+    let mut outcome = Outcome {
         scene,
         matches: book.pass,
         book,
@@ -333,7 +344,55 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
         explained: Vec::new(),
         nearest: Vec::new(),
         expected: book_expected,
+        version: None,
+        composite: false,
     };
+    // The book's own versions, where they are not its listing, are matches: each tried before
+    // any mistake, at the full count if a first look at few samples fits the picture better
+    // than the book's first look does (a picture with another mistake fits both alike).
+    let (versions, candidates): (Vec<Mistake>, Vec<Mistake>) =
+        candidates.into_iter().partition(|m| m.version);
+    for v in versions {
+        let Change::Render(variant) = v.change else {
+            unreachable!("a version is rendered")
+        };
+        if outcome.matches {
+            break;
+        }
+        if ours > FIRST_LOOK {
+            let noise = outcome.expected.clone();
+            let first = |r: &mut Renders<'_>, variant| {
+                r.ours = FIRST_LOOK;
+                let e = expected_in(r.get(variant), encoding, samples, &noise);
+                r.ours = ours;
+                fit(picture, &e, &noise)
+            };
+            let book_first = first(&mut renders, Variant::default());
+            if first(&mut renders, variant) > VERSION_NEARER * book_first {
+                continue;
+            }
+        }
+        let e = expected_measured(renders.get(variant), encoding, samples);
+        let j = judge(picture, scene, &e);
+        if j.pass {
+            outcome.matches = true;
+            outcome.book = j;
+            outcome
+                .notes
+                .retain(|n| !n.starts_with("your image is as noisy"));
+            outcome.notes.push(v.text.clone());
+            outcome.expected = e;
+            outcome.version = Some(v);
+        }
+    }
+    if !outcome.matches
+        && let Some(strips) = scene
+            .stage()
+            .and_then(|s| crate::composite::judge(picture, s))
+    {
+        // Strips of several renders side by side, as v4 publishes its gamut pictures.
+        outcome = strips;
+    }
     Begun {
         renders,
         outcome,

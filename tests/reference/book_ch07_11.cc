@@ -278,7 +278,12 @@ int main(int argc, char **argv) {
     if (ch6 || ch7) {
         w = {{{0, 0, -1}, 0.5f, NONE, {}, 0}, {ground_c, 100, NONE, {}, 0}};
     } else if (!std::strcmp(scene, "8")) {
+#ifdef LISTED_ALBEDO
+        // The centre sphere as chapter 8's listing prints it; the pictures show it pink.
+        w = {{{0, 0, -1}, 0.5f, MATTE, {0.1f, 0.2f, 0.5f}, 0},
+#else
         w = {{{0, 0, -1}, 0.5f, MATTE, {0.8f, 0.3f, 0.3f}, 0},
+#endif
              {ground_c, 100, MATTE, {0.8f, 0.8f, 0.0f}, 0},
              {{1, 0, -1}, 0.5f, METAL, {0.8f, 0.6f, 0.2f}, 1.0f},
              {{-1, 0, -1}, 0.5f, METAL, {0.8f, 0.8f, 0.8f}, 0.3f}};

@@ -16,12 +16,16 @@ pub const SIZE: (u32, u32) = (200, 100);
 /// The book's samples per pixel.
 pub const SAMPLES: u32 = 100;
 
+/// The centre sphere's albedo as the chapter's listing prints it, a blue; the book's pictures
+/// show it pink, as [`world`] has it.
+pub const LISTED_ALBEDO: Color = Color::new(0.1, 0.2, 0.5);
+
 // ANCHOR: world
 /// The chapter's scene: a matte sphere between two metal ones, on a matte yellow ground.
 #[must_use]
 pub fn world() -> HittableList<Sphere<Material>> {
     let mut world = HittableList::new();
-    // The book's listing gives this sphere (0.1, 0.2, 0.5), but its pictures show it pink: the
+    // The book's listing gives this sphere `LISTED_ALBEDO`, but its pictures show it pink: the
     // pictures win, so the images match what the reader sees.
     world.add(Sphere::with_material(
         Point3::new(0.0, 0.0, -1.0),

@@ -51,8 +51,8 @@ fn renders_of_both_editions_are_found_and_match() {
         (Edition::V3, 1),
         (Edition::V3, 2),
         (Edition::V3, 4),
-        (Edition::V3, 8),
         (Edition::V3, 9),
+        (Edition::V3, 10),
         (Edition::V3, 12),
         (Edition::V3, 15),
         (Edition::V3, 19),
@@ -186,6 +186,50 @@ fn the_acne_of_v4s_image_9_is_its_images_7_and_8() {
 }
 
 #[test]
+fn the_books_own_versions_of_an_image_match() {
+    // v4's Image 14 as its picture was made (a fuzz that never absorbs) and as its author's
+    // program makes it (fuzz in the unit ball): neither is a mistake, each matches as itself.
+    use common::editions::methods::Fuzz;
+    let stage = find(Edition::V4, 14).unwrap();
+    let request = Request {
+        scene: Some(Scene::of_stage(stage)),
+        ..FOUND
+    };
+    let versions = [
+        (
+            "as-published",
+            Methods {
+                absorbs: false,
+                ..stage.methods
+            },
+        ),
+        (
+            "as-the-program",
+            Methods {
+                fuzz: Fuzz::InBall,
+                ..stage.methods
+            },
+        ),
+    ];
+    for (k, (name, methods)) in versions.into_iter().enumerate() {
+        crate::support::two_of_three(|seed| {
+            let bytes = png(
+                stage,
+                methods,
+                4400 + 10 * k as u64 + seed,
+                stage.levels.gamma(),
+            );
+            let o = judge(&bytes, &request);
+            if o.matches && o.version.as_ref().is_some_and(|v| v.name == name) {
+                Ok(())
+            } else {
+                Err(format!("{name}: {}", account(&o)))
+            }
+        });
+    }
+}
+
+#[test]
 fn a_chapter_renders_its_editions_images() {
     // `ch07-diffuse --edition v4` is the last of v4's images of chapter 7's stage.
     use common::editions::flag::EditionArgs;
@@ -211,4 +255,113 @@ fn a_chapter_renders_its_editions_images() {
         e.contains("7, 8, 9, 10, 11, 12") && e.contains("chapter 9's"),
         "{e}"
     );
+}
+
+/// `stage` rendered at its own size with `seed`, decoded.
+fn whole(stage: &Stage, seed: u64) -> Picture {
+    let (w, h) = stage.size;
+    let s = settings(stage, w, h, stage.samples.unwrap_or(1)).seed(seed);
+    let sampler = StageSampler::new(stage, stage.methods, w, h);
+    let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
+    let mut out = Vec::new();
+    let gamma = stage.levels.gamma();
+    rendered.image.write(&mut out, Format::Png, gamma).unwrap();
+    check::decode(&out).unwrap()
+}
+
+/// A 40x40 crop of `left` at `a` beside one of `right` at `b`.
+fn montage(left: &Picture, a: (u32, u32), right: &Picture, b: (u32, u32)) -> Picture {
+    let mut levels = Vec::new();
+    for y in 0..40 {
+        for (p, (x0, y0)) in [(left, a), (right, b)] {
+            for x in 0..40 {
+                levels.extend((0..3).map(|k| p.level(x0 + x, y0 + y, k)));
+            }
+        }
+    }
+    Picture {
+        width: 80,
+        height: 40,
+        levels,
+        ..left.clone()
+    }
+}
+
+#[test]
+fn a_montage_of_before_and_after_is_judged_as_the_image_it_shows() {
+    // As the editions publish their Image 6: a crop of Image 5 across the sphere's edge and the
+    // horizon beside the same pixels (one row lower, as v3's) of a render of Image 6.
+    let (five, six) = (find(Edition::V4, 5).unwrap(), find(Edition::V4, 6).unwrap());
+    let before = whole(five, 0);
+    crate::support::two_of_three(|seed| {
+        let after = whole(six, 4500 + seed);
+        let picture = montage(&before, (116, 104), &after, (116, 105));
+        let o = check::check(&picture, &FOUND);
+        let said = o.notes.iter().any(|n| {
+            n.contains("v4's Image 5's pixels x 116-155, y 104-143")
+                && n.contains("v4's Image 6's pixels x 116-155, y 105-144")
+        });
+        if o.matches && said && o.scene.label() == "v4's Image 6" {
+            Ok(())
+        } else {
+            Err(account(&o))
+        }
+    });
+    // Its power: the jagged crop twice (no antialiasing after) is no match.
+    let twice = montage(&before, (116, 104), &before, (116, 105));
+    let o = check::check(&twice, &FOUND);
+    assert!(!o.matches, "{}", account(&o));
+}
+
+#[test]
+fn strips_of_renders_side_by_side_are_judged_as_the_composite() {
+    // As v4 publishes its gamut pictures (Images 11 and 12): five 80-pixel strips of the two
+    // diffuse spheres rendered at reflectance 10 % to 90 %, each from its own render.
+    use common::editions::stage::{Picture as Drawn, World};
+    let twelve = find(Edition::V4, 12).unwrap();
+    // Each strip rendered by itself: its 80 columns of the 400x225 image's rays.
+    let strips = |order: [u8; 5], seed: u64| {
+        let mut out = vec![0_u8; 400 * 225 * 3];
+        for (k, &r) in order.iter().enumerate() {
+            let stage = Stage {
+                picture: Drawn::Traced(World::Diffuse(f64::from(r) / 100.0)),
+                ..*twelve
+            };
+            let sampler = StageSampler::new(&stage, stage.methods, 400, 225);
+            let s = settings(&stage, 80, 225, 100).seed(seed + u64::from(r));
+            let x0 = 80.0 * k as f64;
+            let strip = render(&s, |u, v, x| sampler.color((x0 + 80.0 * u) / 400.0, v, x));
+            let rgb = strip.image.to_rgb8(stage.levels.gamma());
+            for (y, row) in rgb.chunks(80 * 3).enumerate() {
+                let at = 3 * (y * 400 + 80 * k);
+                out[at..at + 240].copy_from_slice(row);
+            }
+        }
+        Picture {
+            width: 400,
+            height: 225,
+            maxval: 255,
+            levels: out.into_iter().map(u16::from).collect(),
+            past_maxval: 0,
+        }
+    };
+    let request = Request {
+        scene: Some(Scene::of_stage(twelve)),
+        ..FOUND
+    };
+    crate::support::two_of_three(|k| {
+        let o = check::check(&strips([10, 30, 50, 70, 90], 4600 + 100 * k), &request);
+        let said = o
+            .notes
+            .iter()
+            .any(|n| n.contains("0.1, 0.3, 0.5, 0.7, 0.9"));
+        if o.matches && said {
+            Ok(())
+        } else {
+            Err(account(&o))
+        }
+    });
+    // Its power: the strips in the other order are no composite of the book's.
+    let reversed = strips([90, 70, 50, 30, 10], 4900);
+    assert!(check::composite::judge(&reversed, twelve).is_none());
 }

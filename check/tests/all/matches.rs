@@ -98,3 +98,19 @@ fn glass_at_a_few_samples_matches_by_measured_levels_where_a_normal_model_fails(
     );
     assert_eq!(alarms, 0, "false alarms with measured levels");
 }
+
+#[test]
+fn chapter_8_as_its_listing_prints_it_matches_as_the_books_own_version() {
+    // The C++ program with the centre sphere's albedo as chapter 8's listing prints it (a blue;
+    // the pictures are pink): no mistake, so it matches, saying which version.
+    support::two_of_three(|k| {
+        let file = book_image("8", 100, 50, 100, 90 + k, &["LISTED_ALBEDO"]);
+        let o = check(&file, None, None);
+        let listed = o.version.as_ref().is_some_and(|v| v.name == "as-listed");
+        if o.matches && listed && o.scene == Scene::Ch08 {
+            Ok(())
+        } else {
+            Err(account(&o))
+        }
+    });
+}

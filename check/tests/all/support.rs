@@ -109,3 +109,21 @@ pub fn account(o: &Outcome) -> String {
     }
     s
 }
+
+/// Runs a correct picture's check at up to three seeds (`run(k)` for k = 0, 1, 2; `Err` with an
+/// account when it is called wrong) and passes if two match: at the check's 1 % false alarm per
+/// picture a correct picture fails this with probability 3 · 0.01² ≈ 0.0003, whatever the
+/// streams. It stops as soon as two have matched.
+pub fn two_of_three(mut run: impl FnMut(u64) -> Result<(), String>) {
+    let (mut passed, mut failed) = (0, Vec::new());
+    for k in 0..3 {
+        match run(k) {
+            Ok(()) => passed += 1,
+            Err(e) => failed.push(e),
+        }
+        if passed == 2 {
+            return;
+        }
+    }
+    panic!("{} of 3 called wrong:\n{}", failed.len(), failed.join("\n"));
+}

@@ -68,6 +68,10 @@ pub struct Methods {
     pub bounce: Bounce,
     /// Whether hits nearer than t = 0.001 are ignored; without it, shadow acne.
     pub margin: bool,
+    /// Whether a hit at exactly the nearest t allowed counts, as v3.2.3's `sphere::hit` has it
+    /// (`root < t_min` rejects): without a margin a bounced ray's root of exactly 0 then sticks
+    /// to its surface, darker acne than the strict `t_min < t` of 2016, v3.2.2 and v4.
+    pub inclusive: bool,
     /// The metal's fuzz.
     pub fuzz: Fuzz,
     /// Whether a fuzzed reflection below the surface is absorbed.
@@ -183,6 +187,7 @@ mod tests {
         pixels: Pixels::CentredV4,
         bounce: Bounce::Hemisphere,
         margin: true,
+        inclusive: false,
         fuzz: Fuzz::UnitVector,
         absorbs: true,
         glass: Glass::Schlick,

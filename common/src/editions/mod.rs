@@ -7,6 +7,7 @@
 //! - `methods`: the methods the editions compute differently, each a named variant;
 //! - `world`: the spheres of each traced image;
 //! - `picture`: one image, sample by sample, through the book's own tracer;
+//! - `printed`: the sphere solved as the listings print it, for the acne stages;
 //! - `crt`: the two C libraries' `rand()`: glibc's, which the editions' programs draw from when
 //!   built on Linux, and Microsoft's, which made every picture the editions publish;
 //! - `cover`: the final scene's layout as v3's and v4's programs build it, draw for draw.
@@ -19,6 +20,7 @@ pub mod crt;
 pub mod flag;
 pub mod methods;
 pub mod picture;
+pub mod printed;
 pub mod stage;
 pub mod world;
 

@@ -15,6 +15,7 @@ use crate::book::trace::{Background, Tracer};
 use crate::book::vec3::{Color, Point3, Vec3};
 use crate::editions::Edition;
 use crate::editions::methods::{Methods, Pixels};
+use crate::editions::printed::Printed;
 use crate::editions::stage::{Picture, Stage, View, World};
 use crate::editions::world::{on_the_ground, spheres};
 use crate::plumbing::render::{RenderSettings, Rendered, render};
@@ -27,6 +28,8 @@ enum Spheres {
     Normals(HittableList<Sphere>),
     /// A few spheres, tested in turn.
     List(HittableList<Sphere<Material>>),
+    /// A few spheres solved as the listings print them, for a stage without a margin.
+    Printed(HittableList<Printed<Material>>),
     /// The cover, through the bounding volume hierarchy (the same hits as the list).
     Tree(Bvh<Material>),
 }
@@ -84,6 +87,11 @@ impl StageSampler {
         let spheres = match stage.picture {
             Picture::Normals => Spheres::Normals(on_the_ground()),
             Picture::Traced(w @ World::Cover(_)) => Spheres::Tree(Bvh::from(spheres(w))),
+            Picture::Traced(w) if !methods.margin => {
+                let inclusive = methods.inclusive;
+                let printed = |sphere| Printed { sphere, inclusive };
+                Spheres::Printed(spheres(w).objects.into_iter().map(printed).collect())
+            }
             Picture::Traced(w) => Spheres::List(spheres(w)),
             _ => Spheres::None,
         };
@@ -172,6 +180,7 @@ impl StageSampler {
                 };
                 match spheres {
                     Spheres::List(w) => tracer.ray_color(&ray, w, sampler),
+                    Spheres::Printed(w) => tracer.ray_color(&ray, w, sampler),
                     Spheres::Tree(w) => tracer.ray_color(&ray, w, sampler),
                     _ => Color::ZERO,
                 }

@@ -154,7 +154,28 @@ pub struct Stage {
     /// Its levels.
     pub levels: Levels,
     /// Where the published picture was made by other code than its listing, what differs.
-    pub published: Option<&'static str>,
+    pub published: Option<Published>,
+}
+
+/// How a published picture was made where its listing would not make it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Published {
+    /// What differs, as a verdict says it.
+    pub note: &'static str,
+    /// The methods that made it, where they are methods the editions have (not a montage's).
+    pub methods: Option<Methods>,
+    /// Where it is a composite of equal vertical strips, left to right, each from a render of
+    /// its diffuse scene at this reflectance in per cent (v4's gamut pictures).
+    pub strips: Option<&'static [u8]>,
+}
+
+/// A published picture that no methods here make: a montage, a composite, a JPEG.
+const fn made_otherwise(note: &'static str) -> Option<Published> {
+    Some(Published {
+        note,
+        methods: None,
+        strips: None,
+    })
 }
 
 impl Stage {
@@ -213,6 +234,7 @@ const V3: Methods = Methods {
     pixels: Pixels::StretchedV3,
     bounce: Bounce::Lambertian,
     margin: true,
+    inclusive: true,
     fuzz: Fuzz::InBall,
     absorbs: true,
     glass: Glass::Schlick,
@@ -221,7 +243,17 @@ const V3: Methods = Methods {
 
 const V4: Methods = Methods {
     pixels: Pixels::CentredV4,
+    inclusive: false,
     fuzz: Fuzz::UnitVector,
+    ..V3
+};
+
+/// v3's first diffuse listings (in-ball, no margin) as the pictures of its Images 7 and 8
+/// were made: with v3.2.2's strict hit test.
+const V3_STRICT_ACNE: Methods = Methods {
+    bounce: Bounce::InBall,
+    margin: false,
+    inclusive: false,
     ..V3
 };
 
@@ -288,6 +320,13 @@ const STRICT_HIT: &str =
 /// v4's Images 14 and 16 as published.
 const NEVER_ABSORBS: &str = "the book's picture was made with a fuzzed metal that never absorbs (no dot(scattered, normal) > 0 test)";
 
+/// v4's Images 11 and 12 as published: five strips, the reflectances of v4's 9.5.
+const GAMUT: Option<Published> = Some(Published {
+    note: "the book's picture is a composite of five renders, at reflectance 0.1, 0.3, 0.5, 0.7 and 0.9",
+    methods: None,
+    strips: Some(&[10, 30, 50, 70, 90]),
+});
+
 /// √27: v3's lens from (3, 3, 2) focuses on (0, 0, −1), √27 away.
 const V3_FOCUS: f64 = 5.196_152_422_706_632;
 
@@ -337,7 +376,7 @@ static STAGES: [Stage; 42] = [
         picture: Picture::Normals,
         methods: V3,
         levels: Levels::Clamped,
-        published: Some(
+        published: made_otherwise(
             "the book's picture is an 80x40 montage of two crops (Image 5's and this render's), not a whole render",
         ),
         ..BASE
@@ -355,7 +394,11 @@ static STAGES: [Stage; 42] = [
             ..V3
         },
         levels: Levels::Clamped,
-        published: Some(STRICT_HIT),
+        published: Some(Published {
+            note: STRICT_HIT,
+            methods: Some(V3_STRICT_ACNE),
+            strips: None,
+        }),
         ..BASE
     },
     Stage {
@@ -370,7 +413,11 @@ static STAGES: [Stage; 42] = [
             margin: false,
             ..V3
         },
-        published: Some(STRICT_HIT),
+        published: Some(Published {
+            note: STRICT_HIT,
+            methods: Some(V3_STRICT_ACNE),
+            strips: None,
+        }),
         ..BASE
     },
     Stage {
@@ -513,7 +560,7 @@ static STAGES: [Stage; 42] = [
         picture: Picture::Traced(World::Cover(Rand::Glibc)),
         view: COVER_V3,
         methods: V3,
-        published: Some(
+        published: made_otherwise(
             "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v3's program renders 1200x675 at 10 spp",
         ),
         ..BASE
@@ -561,7 +608,7 @@ static STAGES: [Stage; 42] = [
         chapter: 6,
         picture: Picture::Normals,
         levels: Levels::Clamped,
-        published: Some(
+        published: made_otherwise(
             "the book's picture is v3's 80x40 montage of two crops, not a whole render",
         ),
         ..BASE
@@ -624,9 +671,7 @@ static STAGES: [Stage; 42] = [
         chapter: 7,
         picture: Picture::Traced(World::Diffuse(0.1)),
         levels: Levels::Clamped,
-        published: Some(
-            "the book's picture is a composite of five renders, at reflectance 0.1, 0.3, 0.5, 0.7 and 0.9",
-        ),
+        published: GAMUT,
         ..BASE
     },
     Stage {
@@ -635,9 +680,7 @@ static STAGES: [Stage; 42] = [
         section: "9.5 Using Gamma Correction for Accurate Color Intensity",
         chapter: 7,
         picture: Picture::Traced(World::Diffuse(0.1)),
-        published: Some(
-            "the book's picture is a composite of five renders, at reflectance 0.1, 0.3, 0.5, 0.7 and 0.9",
-        ),
+        published: GAMUT,
         ..BASE
     },
     Stage {
@@ -659,7 +702,14 @@ static STAGES: [Stage; 42] = [
         section: "10.6 Fuzzy Reflection",
         chapter: 8,
         picture: Picture::Traced(World::Metal(0.3, 1.0)),
-        published: Some(NEVER_ABSORBS),
+        published: Some(Published {
+            note: NEVER_ABSORBS,
+            methods: Some(Methods {
+                absorbs: false,
+                ..V4
+            }),
+            strips: None,
+        }),
         ..BASE
     },
     Stage {
@@ -672,7 +722,15 @@ static STAGES: [Stage; 42] = [
             glass: Glass::AlwaysRefract,
             ..V4
         },
-        published: Some(NEVER_ABSORBS),
+        published: Some(Published {
+            note: NEVER_ABSORBS,
+            methods: Some(Methods {
+                glass: Glass::AlwaysRefract,
+                absorbs: false,
+                ..V4
+            }),
+            strips: None,
+        }),
         ..BASE
     },
     Stage {
@@ -753,7 +811,7 @@ static STAGES: [Stage; 42] = [
             radius: 0.052_360_356_057_001_275,
             focus: 10.0,
         },
-        published: Some(
+        published: made_otherwise(
             "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v4's program renders at 10 spp with max_depth 20",
         ),
         ..BASE
