@@ -8,7 +8,7 @@ use crate::mistake::{Change, Mistake, render, version};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
-use common::editions::stage::{Levels, Picture, Published, Stage, all};
+use common::editions::stage::{Levels, Picture, Published, Stage, World, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
 pub const NAMES: [(&str, &str); 11] = [
@@ -322,6 +322,22 @@ fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
             "the book's own version, not its listing: v4's program's metal adds fuzz * random_in_unit_sphere() where the text adds a unit vector (src/InOneWeekend/material.h)",
             with(Methods { fuzz: Fuzz::InBall, ..m }),
         ));
+    }
+    if let (Edition::V4, Picture::Traced(World::Cover(_))) = (e, stage.picture) {
+        // v4's program renders the cover at 10 spp with max_depth 20 (its text: 500 and 50).
+        let program = Methods {
+            fuzz: Fuzz::InBall,
+            depth: Some(20),
+            ..m
+        };
+        own.push(Mistake {
+            change: Change::RenderAt(with(program), 10),
+            ..version(
+                "as-the-program",
+                "the book's own version, not its listing: v4's program (src/InOneWeekend/main.cc) renders the cover at samples_per_pixel 10 and max_depth 20, its metal's fuzz a point in the unit ball",
+                Variant::default(),
+            )
+        });
     }
     out.retain(|x| !own.iter().any(|v| v.change == x.change));
     out.extend(own);

@@ -12,6 +12,9 @@ pub enum Change {
     Book,
     /// A different way of rendering it.
     Render(Variant),
+    /// A different way of rendering it, by a learner who took this many samples a pixel (an
+    /// author's program, which renders with other settings than its text's listing).
+    RenderAt(Variant, u32),
     /// The linear colour written without gamma 2.
     NoGamma,
     /// One square root more than the book takes (gamma twice; or gamma before chapter 7).

@@ -200,6 +200,7 @@ fn expected_under(
     match change {
         Change::Book => expected_measured(renders.get(Variant::default()), encoding, samples),
         Change::Render(v) => expected_measured(renders.get(v), encoding, samples),
+        Change::RenderAt(v, n) => expected_measured(renders.get_at(v, ours_for(n), n), encoding, n),
         Change::NoGamma => book(
             renders,
             Encoding {
@@ -353,13 +354,21 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
     let (versions, candidates): (Vec<Mistake>, Vec<Mistake>) =
         candidates.into_iter().partition(|m| m.version);
     for v in versions {
-        let Change::Render(variant) = v.change else {
-            unreachable!("a version is rendered")
+        let (variant, n) = match v.change {
+            Change::Render(variant) => (variant, samples),
+            Change::RenderAt(variant, n) => (variant, n),
+            _ => unreachable!("a version is rendered"),
         };
         if outcome.matches {
             break;
         }
-        if ours > FIRST_LOOK {
+        if n != samples {
+            // A program's own sample count: tried if the picture is about as noisy.
+            let near = |e: u32| (0.67..=1.5).contains(&(f64::from(e) / f64::from(n)));
+            if !estimate.is_some_and(near) {
+                continue;
+            }
+        } else if ours > FIRST_LOOK {
             let noise = outcome.expected.clone();
             let first = |r: &mut Renders<'_>, variant| {
                 r.ours = FIRST_LOOK;
@@ -372,10 +381,11 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
                 continue;
             }
         }
-        let e = expected_measured(renders.get(variant), encoding, samples);
+        let e = expected_measured(renders.get_at(variant, ours_for(n), n), encoding, n);
         let j = judge(picture, scene, &e);
         if j.pass {
             outcome.matches = true;
+            outcome.samples = Some(n);
             outcome.book = j;
             outcome
                 .notes

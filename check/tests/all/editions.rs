@@ -365,3 +365,38 @@ fn strips_of_renders_side_by_side_are_judged_as_the_composite() {
     let reversed = strips([90, 70, 50, 30, 10], 4900);
     assert!(check::composite::judge(&reversed, twelve).is_none());
 }
+
+#[test]
+fn v4s_program_cover_matches_as_the_program() {
+    // v4's finished program renders the cover at 10 spp with max_depth 20 and its metal fuzz in
+    // the unit ball (its text: 500 spp, 50, a unit vector): no mistake.
+    use common::editions::methods::Fuzz;
+    let cover = find(Edition::V4, 23).unwrap();
+    let program = Methods {
+        fuzz: Fuzz::InBall,
+        depth: Some(20),
+        ..cover.methods
+    };
+    crate::support::two_of_three(|k| {
+        let (w, h) = (160, height_for(cover, 160));
+        let s = settings(cover, w, h, 10).seed(4700 + k);
+        let sampler = StageSampler::new(cover, program, w, h);
+        let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
+        let mut bytes = Vec::new();
+        let gamma = cover.levels.gamma();
+        rendered
+            .image
+            .write(&mut bytes, Format::Png, gamma)
+            .unwrap();
+        let o = judge(&bytes, &FOUND);
+        let program = o
+            .version
+            .as_ref()
+            .is_some_and(|v| v.name == "as-the-program");
+        if o.matches && program && o.samples == Some(10) && o.scene.label() == "v4's Image 23" {
+            Ok(())
+        } else {
+            Err(account(&o))
+        }
+    });
+}
