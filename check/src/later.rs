@@ -143,11 +143,16 @@ pub fn candidates(
         let own = bounces.iter().find(|b| b.0 == m.bounce).expect("a bounce");
         for (bounce, name, what, topic) in bounces {
             if bounce != m.bounce {
+                // v4 never prints the in-ball bounce: it is v3's.
+                let taught = if e == Edition::V4 && topic == "in-ball" {
+                    "v3, 8.1 A Simple Diffuse Material; v4 has no such listing".to_owned()
+                } else {
+                    format!("{e}, {}", at(topic))
+                };
                 out.push(render(
                     name,
                     &format!(
-                        "the diffuse surfaces' shading differs: your bounce is {what} ({e}, {}); this image's is {} ({e}, {})",
-                        at(topic),
+                        "the diffuse surfaces' shading differs: your bounce is {what} ({taught}); this image's is {} ({e}, {})",
                         own.2,
                         at(own.3)
                     ),
@@ -343,6 +348,23 @@ fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
     out.extend(own);
 }
 
+/// The sample-count hypothesis for `stage`, in its edition's words: the picture looks like
+/// `estimate` samples per pixel where the listing (or `--samples`) says `stated`.
+#[must_use]
+pub fn samples_text(stage: &Stage, estimate: u32, stated: u32) -> String {
+    let what = if estimate < stated {
+        "noisier"
+    } else {
+        "smoother"
+    };
+    let e = stage.edition;
+    format!(
+        "the picture is {what} than at {stated} samples per pixel: it looks like about {estimate}; not wrong, but {e}'s listing for its Image {} sets samples_per_pixel = {stated} ({e}, {})",
+        stage.image,
+        section(e, "clamp")
+    )
+}
+
 /// `stage`'s methods with those its picture cannot show left out, so two stages that draw the
 /// same picture compare equal.
 fn shown(stage: &Stage) -> (Picture, Methods, Option<u32>, Levels, (u32, u32)) {
@@ -481,6 +503,17 @@ mod tests {
         let fixed = acne_twins(seven);
         assert_eq!(names(&fixed), "v4's Image 9");
         assert_eq!(names(&acne_twins(fixed[0])), "v4's Images 7 and 8");
+    }
+
+    #[test]
+    fn a_sample_count_is_said_in_the_editions_words() {
+        let cover = find(Edition::V4, 23).unwrap();
+        let text = samples_text(cover, 10, 500);
+        assert!(text.contains("noisier"), "{text}");
+        assert!(
+            text.contains("v4's listing for its Image 23 sets samples_per_pixel = 500 (v4, 8.2 Generating Pixels with Multiple Samples)"),
+            "{text}"
+        );
     }
 
     #[test]

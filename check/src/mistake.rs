@@ -311,20 +311,24 @@ pub fn wrap_as_text(maxval: u32) -> Mistake {
     }
 }
 
-/// The sample-count hypothesis for a picture as noisy as `estimate` samples per pixel, where
-/// the book (or `--samples`) says `stated`.
+/// The sample-count hypothesis for a picture of `scene` as noisy as `estimate` samples per
+/// pixel, where the book (or `--samples`) says `stated`.
 #[must_use]
-pub fn samples(estimate: u32, stated: u32) -> Mistake {
+pub fn samples(scene: Scene, estimate: u32, stated: u32) -> Mistake {
     let (name, what) = if estimate < stated {
         ("fewer-samples", "noisier")
     } else {
         ("more-samples", "smoother")
     };
-    Mistake {
-        name,
-        text: format!(
+    let text = match scene.stage() {
+        Some(stage) => crate::later::samples_text(stage, estimate, stated),
+        None => format!(
             "the picture is {what} than at {stated} samples per pixel: it looks like about {estimate}; not wrong, but the book's picture uses ns = {stated} (chapter 6)"
         ),
+    };
+    Mistake {
+        name,
+        text,
         change: Change::Samples(estimate),
         version: false,
     }

@@ -462,7 +462,12 @@ impl Begun<'_> {
                 })
                 .collect();
             scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-            all.extend(scored.iter().take(2).map(|&(_, n)| mistake::samples(n, s)));
+            all.extend(
+                scored
+                    .iter()
+                    .take(2)
+                    .map(|&(_, n)| mistake::samples(scene, n, s)),
+            );
         }
         let full = renders.ours;
         let exact = scene.book_samples().is_none();
