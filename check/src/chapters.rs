@@ -53,6 +53,9 @@ pub struct Variant {
     /// A later edition's diffuse image with this reflectance, in per cent, instead of its own
     /// (the strips of v4's gamut composites).
     pub reflectance: Option<u8>,
+    /// A later edition's image with the camera of this aspect, not its text's (v3's program
+    /// sets 16:9 for the cover its text draws at 3:2).
+    pub aspect: Option<(u32, u32)>,
     /// A later edition's image drawn with these methods instead of its own.
     pub methods: Option<Methods>,
     /// A later edition's image rendered smaller than the picture (the coarse look at which
@@ -300,6 +303,10 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
         image_aspect
     };
     let later = scene.stage().map(|stage| {
+        let stage = &Stage {
+            aspect: variant.aspect.unwrap_or(stage.aspect),
+            ..*stage
+        };
         let methods = variant.methods.unwrap_or(stage.methods);
         let (w, h) = variant.counted.unwrap_or((settings.width, settings.height));
         let own = stage.camera_aspect(w, h);

@@ -6,6 +6,7 @@
 use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
 use crate::expect::Encoding;
+use crate::mistake::Change;
 use crate::run::{SEED, book_encoding};
 use crate::scene::Scene;
 
@@ -106,18 +107,22 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 counted: Some((w, h)),
                 ..Variant::default()
             };
-            // As the scene's listing draws it, and as its published picture was made where
-            // that differs (v3's Images 7 and 8, v4's 14 and 16).
-            let published = scene
+            // As the scene's listing draws it, and as the book's own versions do where they
+            // differ (v3's Images 7 and 8 and v4's 14 and 16 as published; the programs' covers).
+            let versions = scene
                 .stage()
-                .and_then(|s| s.published)
-                .and_then(|p| p.methods)
-                .map(|methods| Variant {
-                    methods: Some(methods),
-                    ..variant
+                .map(crate::later::own_versions)
+                .unwrap_or_default()
+                .into_iter()
+                .filter_map(|v| match v.change {
+                    Change::Render(v) | Change::RenderAt(v, _) => Some(Variant {
+                        counted: variant.counted,
+                        ..v
+                    }),
+                    _ => None,
                 });
             let mut d = std::iter::once(variant)
-                .chain(published)
+                .chain(versions)
                 .map(|v| distance(&chapters::moments(scene, v, &settings), scene))
                 .fold(f64::MAX, f64::min);
             // A published composite of strips (v4's gamut pictures), strip by strip.

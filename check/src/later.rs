@@ -301,9 +301,17 @@ pub fn candidates(
     out
 }
 
-/// Adds the book's own versions of `stage` where they are not its listing's (the methods its
-/// picture was made with; its author's program), each in place of the mistake it would be.
+/// Adds the book's own versions of `stage` to `out`, each in place of the mistake it would be.
 fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
+    let own = own_versions(stage);
+    out.retain(|x| !own.iter().any(|v| v.change == x.change));
+    out.extend(own);
+}
+
+/// The book's own versions of `stage` where they are not its listing's: the methods its picture
+/// was made with, and its author's program.
+#[must_use]
+pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
     let (e, m) = (stage.edition, stage.methods);
     let mut own = Vec::new();
     if let Some(Published {
@@ -344,8 +352,22 @@ fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
             )
         });
     }
-    out.retain(|x| !own.iter().any(|v| v.change == x.change));
-    out.extend(own);
+    if let (Edition::V3, Picture::Traced(World::Cover(_))) = (e, stage.picture) {
+        // v3's program renders the cover at 16:9 and 10 spp (its text: 3:2 at 500).
+        let program = Variant {
+            aspect: Some((16, 9)),
+            ..Variant::default()
+        };
+        own.push(Mistake {
+            change: Change::RenderAt(program, 10),
+            ..version(
+                "as-the-program",
+                "the book's own version, not its listing: v3's program (v3/src/InOneWeekend/main.cc) renders the cover at aspect_ratio 16:9, 1200x675, and samples_per_pixel 10",
+                Variant::default(),
+            )
+        });
+    }
+    own
 }
 
 /// The sample-count hypothesis for `stage`, in its edition's words: the picture looks like

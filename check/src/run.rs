@@ -363,9 +363,11 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
             break;
         }
         if n != samples {
-            // A program's own sample count: tried if the picture is about as noisy.
-            let near = |e: u32| (0.67..=1.5).contains(&(f64::from(e) / f64::from(n)));
-            if !estimate.is_some_and(near) {
+            // A program's own sample count: tried if the picture is noisier than the listing's
+            // count by as much (the estimate is against the listing's render, which may be of
+            // another shape, as v3's program's cover is).
+            let noisier = |e: u32| f64::from(e) < 0.67 * f64::from(samples);
+            if (n < samples) != estimate.is_some_and(noisier) {
                 continue;
             }
         } else if ours > FIRST_LOOK {

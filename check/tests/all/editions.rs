@@ -400,3 +400,36 @@ fn v4s_program_cover_matches_as_the_program() {
         }
     });
 }
+
+#[test]
+fn v3s_program_cover_matches_as_the_program() {
+    // v3's finished program renders the cover at 16:9 and 10 spp (its text: 3:2 at 500): no
+    // mistake, though its shape is not the text's.
+    let cover = find(Edition::V3, 21).unwrap();
+    let program = Stage {
+        aspect: (16, 9),
+        ..*cover
+    };
+    crate::support::two_of_three(|k| {
+        let (w, h) = (160, height_for(&program, 160));
+        let s = settings(&program, w, h, 10).seed(4800 + k);
+        let sampler = StageSampler::new(&program, program.methods, w, h);
+        let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
+        let mut bytes = Vec::new();
+        let gamma = program.levels.gamma();
+        rendered
+            .image
+            .write(&mut bytes, Format::Png, gamma)
+            .unwrap();
+        let o = judge(&bytes, &FOUND);
+        let named = o
+            .version
+            .as_ref()
+            .is_some_and(|v| v.name == "as-the-program");
+        if o.matches && named && o.samples == Some(10) && o.scene.label() == "v3's Image 21" {
+            Ok(())
+        } else {
+            Err(account(&o))
+        }
+    });
+}
