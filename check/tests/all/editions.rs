@@ -24,8 +24,13 @@ const WIDTH: u32 = 160;
 
 /// The PNG bytes of `stage` drawn with `methods` at `WIDTH`, `seed`, written with `gamma`.
 fn png(stage: &Stage, methods: Methods, seed: u64, gamma: Gamma) -> Vec<u8> {
+    png_at(stage, methods, stage.samples.unwrap_or(1), seed, gamma)
+}
+
+/// As [`png`], at `samples` samples per pixel.
+fn png_at(stage: &Stage, methods: Methods, samples: u32, seed: u64, gamma: Gamma) -> Vec<u8> {
     let (w, h) = (WIDTH, height_for(stage, WIDTH));
-    let s = settings(stage, w, h, stage.samples.unwrap_or(1)).seed(seed);
+    let s = settings(stage, w, h, samples).seed(seed);
     let sampler = StageSampler::new(stage, methods, w, h);
     let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
     let mut out = Vec::new();
@@ -378,27 +383,22 @@ fn v4s_program_cover_matches_as_the_program() {
         ..cover.methods
     };
     crate::support::two_of_three(|k| {
-        let (w, h) = (160, height_for(cover, 160));
-        let s = settings(cover, w, h, 10).seed(4700 + k);
-        let sampler = StageSampler::new(cover, program, w, h);
-        let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
-        let mut bytes = Vec::new();
-        let gamma = cover.levels.gamma();
-        rendered
-            .image
-            .write(&mut bytes, Format::Png, gamma)
-            .unwrap();
-        let o = judge(&bytes, &FOUND);
-        let program = o
-            .version
-            .as_ref()
-            .is_some_and(|v| v.name == "as-the-program");
-        if o.matches && program && o.samples == Some(10) && o.scene.label() == "v4's Image 23" {
-            Ok(())
-        } else {
-            Err(account(&o))
-        }
+        let bytes = png_at(cover, program, 10, 4700 + k, cover.levels.gamma());
+        as_the_program(&judge(&bytes, &FOUND), "v4's Image 23")
     });
+}
+
+/// Whether `o` matches `label` as its author's program at 10 spp.
+fn as_the_program(o: &check::Outcome, label: &str) -> Result<(), String> {
+    let named = o
+        .version
+        .as_ref()
+        .is_some_and(|v| v.name == "as-the-program");
+    if o.matches && named && o.samples == Some(10) && o.scene.label() == label {
+        Ok(())
+    } else {
+        Err(account(o))
+    }
 }
 
 #[test]
@@ -411,25 +411,13 @@ fn v3s_program_cover_matches_as_the_program() {
         ..*cover
     };
     crate::support::two_of_three(|k| {
-        let (w, h) = (160, height_for(&program, 160));
-        let s = settings(&program, w, h, 10).seed(4800 + k);
-        let sampler = StageSampler::new(&program, program.methods, w, h);
-        let rendered = render(&s, |u, v, x| sampler.color(u, v, x));
-        let mut bytes = Vec::new();
-        let gamma = program.levels.gamma();
-        rendered
-            .image
-            .write(&mut bytes, Format::Png, gamma)
-            .unwrap();
-        let o = judge(&bytes, &FOUND);
-        let named = o
-            .version
-            .as_ref()
-            .is_some_and(|v| v.name == "as-the-program");
-        if o.matches && named && o.samples == Some(10) && o.scene.label() == "v3's Image 21" {
-            Ok(())
-        } else {
-            Err(account(&o))
-        }
+        let bytes = png_at(
+            &program,
+            program.methods,
+            10,
+            4800 + k,
+            program.levels.gamma(),
+        );
+        as_the_program(&judge(&bytes, &FOUND), "v3's Image 21")
     });
 }
