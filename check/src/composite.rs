@@ -3,11 +3,11 @@
 //! to 90 %). Each strip is judged, as any sampled picture is, against the same columns of the
 //! render at its own reflectance.
 
-use crate::chapters::{self, Grouping, Variant};
+use crate::chapters::Variant;
 use crate::decode::Picture;
-use crate::expect::{Expected, expected_measured};
+use crate::expect::Expected;
 use crate::judge::{Judgement, judge_noisy};
-use crate::run::{Outcome, SEED, book_encoding};
+use crate::run::{Outcome, expected_render};
 use crate::scene::Scene;
 use common::editions::stage::Stage;
 
@@ -21,26 +21,15 @@ fn columns<T: Copy>(v: &[T], width: u32, x0: u32, w: u32) -> Vec<T> {
 /// Columns `x0..x0 + n` of the render of `stage` at `reflectance` per cent, as a learner at its
 /// samples would write them.
 fn strip_render(stage: &Stage, reflectance: u8, (x0, n): (u32, u32), maxval: u32) -> Expected {
-    let scene = Scene::of_stage(stage);
-    let (w, h) = stage.size;
-    let samples = stage.samples.unwrap_or(1);
-    let encoding = book_encoding(scene, maxval);
-    let level = |c: f64| encoding.level(c);
-    // Twice the learner's samples, their levels measured in groups of theirs, as the check's
-    // own renders are.
-    let s = chapters::settings(scene, n, h, 2 * samples, SEED);
     let variant = Variant {
         reflectance: Some(reflectance),
-        counted: Some((w, h)),
+        counted: Some(stage.size),
         columns: Some((x0, n)),
         ..Variant::default()
     };
-    let grouping = Grouping {
-        samples,
-        level: &level,
-    };
-    let m = chapters::moments_grouped(scene, variant, &s, Some(grouping));
-    expected_measured(&m, encoding, samples)
+    let scene = Scene::of_stage(stage);
+    let samples = stage.samples.unwrap_or(1);
+    expected_render(scene, variant, (n, stage.size.1), samples, maxval)
 }
 
 /// `picture` judged as `stage`'s published composite, if the stage's picture is one, the
@@ -115,6 +104,6 @@ pub fn judge(picture: &Picture, stage: &Stage) -> Option<Outcome> {
         nearest: Vec::new(),
         expected: whole,
         version: None,
-        composite: true,
+        assembled: true,
     })
 }

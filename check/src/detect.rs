@@ -41,8 +41,6 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     for (m, n) in means.iter_mut().zip(&counts) {
         *m = m.map(|v| v / f64::from(*n));
     }
-    // A block of a partial edge covers less than f pixels: render at the size that keeps the
-    // image's aspect, which is what a block grid of w/f by h/f pixels sees.
     // The distance of a coarse render's moments from the picture's block means.
     let distance = |m: &Moments, scene: Scene| -> f64 {
         let enc = Encoding {
@@ -98,6 +96,8 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
         }
         d / (3.0 * f64::from(sw * sh))
     };
+    // A block of a partial edge covers less than f pixels: render at the size that keeps the
+    // image's aspect, which is what a block grid of w/f by h/f pixels sees.
     let scenes = among.map_or_else(Scene::every, <[Scene]>::to_vec);
     let mut out: Vec<(Scene, f64)> = scenes
         .into_iter()

@@ -4,7 +4,7 @@
 //! mistake, as v4's Images 7 and 8 have the acne its Image 9 fixes).
 
 use crate::chapters::Variant;
-use crate::mistake::{Change, Mistake, render, version};
+use crate::mistake::{Change, Mistake, render, version, version_at};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
@@ -343,14 +343,7 @@ pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
             depth: Some(20),
             ..m
         };
-        own.push(Mistake {
-            change: Change::RenderAt(with(program), 10),
-            ..version(
-                "as-the-program",
-                "the book's own version, not its listing: v4's program (src/InOneWeekend/main.cc) renders the cover at samples_per_pixel 10 and max_depth 20, its metal's fuzz a point in the unit ball",
-                Variant::default(),
-            )
-        });
+        own.push(version_at("as-the-program", "the book's own version, not its listing: v4's program (src/InOneWeekend/main.cc) renders the cover at samples_per_pixel 10 and max_depth 20, its metal's fuzz a point in the unit ball", with(program), 10));
     }
     if let (Edition::V3, Picture::Traced(World::Cover(_))) = (e, stage.picture) {
         // v3's program renders the cover at 16:9 and 10 spp (its text: 3:2 at 500).
@@ -358,14 +351,7 @@ pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
             aspect: Some((16, 9)),
             ..Variant::default()
         };
-        own.push(Mistake {
-            change: Change::RenderAt(program, 10),
-            ..version(
-                "as-the-program",
-                "the book's own version, not its listing: v3's program (v3/src/InOneWeekend/main.cc) renders the cover at aspect_ratio 16:9, 1200x675, and samples_per_pixel 10",
-                Variant::default(),
-            )
-        });
+        own.push(version_at("as-the-program", "the book's own version, not its listing: v3's program (v3/src/InOneWeekend/main.cc) renders the cover at aspect_ratio 16:9, 1200x675, and samples_per_pixel 10", program, 10));
     }
     own
 }

@@ -33,7 +33,6 @@ const TRIED: usize = 3;
 #[must_use]
 pub fn check(picture: &Picture, request: &Request) -> Outcome {
     let mut outcome = check_levels(picture, request);
-    let mut montage = false;
     if !outcome.matches && !outcome.fully_explained() {
         // Two crops side by side, as the editions' Image 6 is: judged as that.
         let among = request
@@ -42,12 +41,11 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
             .or_else(|| request.among.clone());
         if let Some(found) = montage::find(picture, among.as_deref()) {
             outcome = found.outcome();
-            montage = true;
         }
     }
     if let Some(stage) = outcome.scene.stage() {
         let first = outcome.explained.first().map(|r| r.mistake.name);
-        let said = outcome.version.is_some() || montage || outcome.composite;
+        let said = outcome.version.is_some() || outcome.assembled;
         let notes = later::notes(stage, outcome.matches, said, first);
         outcome.notes.extend(notes);
     }

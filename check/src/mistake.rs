@@ -127,6 +127,20 @@ pub(crate) fn render(name: &'static str, text: &str, variant: Variant) -> Mistak
     }
 }
 
+/// One of the book's own versions of the picture, rendered the way `variant` says by a
+/// learner who took `samples` a pixel (an author's program's own count).
+pub(crate) fn version_at(
+    name: &'static str,
+    text: &str,
+    variant: Variant,
+    samples: u32,
+) -> Mistake {
+    Mistake {
+        change: Change::RenderAt(variant, samples),
+        ..version(name, text, variant)
+    }
+}
+
 /// One of the book's own versions of the picture, rendered the way `variant` says.
 pub(crate) fn version(name: &'static str, text: &str, variant: Variant) -> Mistake {
     Mistake {

@@ -4,11 +4,11 @@
 //! image; the right half is judged, as any sampled picture is, against the same pixels of the
 //! image that samples the same scene.
 
-use crate::chapters::{self, Grouping, Variant};
+use crate::chapters::Variant;
 use crate::decode::Picture;
-use crate::expect::{Expected, expected, expected_measured};
+use crate::expect::Expected;
 use crate::judge::{Judgement, judge_noisy};
-use crate::run::{Outcome, SEED, book_encoding, tolerance};
+use crate::run::{Outcome, expected_render, tolerance};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::stage::{self, Stage};
@@ -104,26 +104,8 @@ fn place(part: &Picture, whole: &Expected) -> Option<((u32, u32), f64)> {
 /// The picture of `stage` a learner at its own samples would write, as the check expects it.
 fn expected_of(stage: &Stage, maxval: u32) -> Expected {
     let scene = Scene::of_stage(stage);
-    let (w, h) = stage.size;
-    let encoding = book_encoding(scene, maxval);
-    let Some(n) = stage.samples else {
-        let m = chapters::moments(
-            scene,
-            Variant::default(),
-            &chapters::settings(scene, w, h, 1, SEED),
-        );
-        return expected(&m, encoding, 1);
-    };
-    // Twice the learner's samples, their levels measured in groups of theirs, as the check's
-    // own renders are.
-    let level = |c: f64| encoding.level(c);
-    let s = chapters::settings(scene, w, h, 2 * n, SEED);
-    let grouping = Grouping {
-        samples: n,
-        level: &level,
-    };
-    let m = chapters::moments_grouped(scene, Variant::default(), &s, Some(grouping));
-    expected_measured(&m, encoding, n)
+    let samples = stage.samples.unwrap_or(1);
+    expected_render(scene, Variant::default(), stage.size, samples, maxval)
 }
 
 /// The unsampled `stage`'s picture for a file of `maxval`, rendered once a process: every
@@ -245,7 +227,7 @@ impl Found {
             nearest: Vec::new(),
             expected: self.expected,
             version: None,
-            composite: false,
+            assembled: true,
         }
     }
 }

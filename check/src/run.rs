@@ -86,8 +86,9 @@ pub struct Outcome {
     /// The book's own version the picture matches where it is not the listing's (the way the
     /// book's picture was made), if that is what matched.
     pub version: Option<Mistake>,
-    /// Whether it matched as the stage's published composite of strips.
-    pub composite: bool,
+    /// Whether it matched as a picture assembled from renders, as the stage's published one
+    /// is (a montage of crops, a composite of strips).
+    pub assembled: bool,
 }
 
 impl Outcome {
@@ -141,6 +142,32 @@ impl Renders<'_> {
             m
         })
     }
+}
+
+/// The picture a learner who took `samples` a pixel (1: unsampled) writes of `scene` drawn
+/// with `variant` at `width` × `height`, as the check expects it: our render at [`ours_for`]
+/// their count, its levels measured in groups of theirs.
+#[must_use]
+pub fn expected_render(
+    scene: Scene,
+    variant: Variant,
+    (width, height): (u32, u32),
+    samples: u32,
+    maxval: u32,
+) -> Expected {
+    let encoding = book_encoding(scene, maxval);
+    if scene.book_samples().is_none() {
+        let s = chapters::settings(scene, width, height, 1, SEED);
+        return expected(&chapters::moments(scene, variant, &s), encoding, 1);
+    }
+    let level = |c: f64| encoding.level(c);
+    let s = chapters::settings(scene, width, height, ours_for(samples), SEED);
+    let grouping = chapters::Grouping {
+        samples,
+        level: &level,
+    };
+    let m = chapters::moments_grouped(scene, variant, &s, Some(grouping));
+    expected_measured(&m, encoding, samples)
 }
 
 /// Our samples a pixel for a learner who took `n`: twice theirs, within our bounds. A rare
@@ -346,7 +373,7 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
         nearest: Vec::new(),
         expected: book_expected,
         version: None,
-        composite: false,
+        assembled: false,
     };
     // The book's own versions, where they are not its listing, are matches: each tried before
     // any mistake, at the full count if a first look at few samples fits the picture better
