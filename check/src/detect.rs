@@ -6,9 +6,12 @@
 use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
 use crate::expect::Encoding;
+use crate::kept;
 use crate::mistake::Change;
 use crate::run::{SEED, book_encoding};
 use crate::scene::Scene;
+use common::plumbing::render::RenderSettings;
+use std::sync::Arc;
 
 /// About how many blocks the coarse look compares.
 const BLOCKS: u32 = 1200;
@@ -123,21 +126,21 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 });
             let mut d = std::iter::once(variant)
                 .chain(versions)
-                .map(|v| distance(&chapters::moments(scene, v, &settings), scene))
+                .map(|v| distance(&coarse(scene, v, &settings), scene))
                 .fold(f64::MAX, f64::min);
             // A published composite of strips (v4's gamut pictures), strip by strip.
             if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
-                let renders: Vec<Moments> = strips
+                let renders: Vec<Arc<Moments>> = strips
                     .iter()
                     .map(|&r| {
                         let v = Variant {
                             reflectance: Some(r),
                             ..variant
                         };
-                        chapters::moments(scene, v, &settings)
+                        coarse(scene, v, &settings)
                     })
                     .collect();
-                let mut composite = renders[0].clone();
+                let mut composite = Moments::clone(&renders[0]);
                 let strip = f64::from(w) / strips.len() as f64;
                 for (i, m) in composite.mean.iter_mut().enumerate() {
                     // The strip of the block's centre column in the picture.
@@ -152,4 +155,11 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
         .collect();
     out.sort_by(|a, b| a.1.total_cmp(&b.1));
     out
+}
+
+/// The coarse render of `scene` drawn with `variant`, kept for the next picture of its size.
+fn coarse(scene: Scene, variant: Variant, settings: &RenderSettings) -> Arc<Moments> {
+    kept::render(scene, variant, settings, None, || {
+        chapters::moments(scene, variant, settings)
+    })
 }

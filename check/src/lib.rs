@@ -14,6 +14,7 @@ pub mod detect;
 pub mod diff;
 pub mod expect;
 pub mod judge;
+pub mod kept;
 pub mod later;
 pub mod mistake;
 pub mod montage;

@@ -4,6 +4,7 @@ use crate::chapters::{self, Moments, Variant};
 use crate::decode::Picture;
 use crate::expect::{Encoding, Expected, Quantiser, expected, expected_in, expected_measured};
 use crate::judge::{Judgement, judge_exact, judge_noisy};
+use crate::kept;
 use crate::mistake::{self, Change, Mistake};
 use crate::noise;
 use crate::scene::Scene;
@@ -11,6 +12,7 @@ use common::editions::stage::Levels;
 use common::plumbing::progress::{Bar, counting_bar};
 use std::collections::HashMap;
 use std::io::IsTerminal;
+use std::sync::Arc;
 
 /// The seed of the check's own renders: apart from the chapters' default 0, so a learner who
 /// renders with our chapters is not compared with the very same noise.
@@ -111,7 +113,7 @@ struct Renders<'a> {
     ours: u32,
     /// The learner's samples per pixel, for the measured levels.
     learner: u32,
-    cache: HashMap<(Variant, u32, u32), Moments>,
+    cache: HashMap<(Variant, u32, u32), Arc<Moments>>,
     bar: Bar,
 }
 
@@ -125,8 +127,13 @@ impl Renders<'_> {
     /// The render of `variant` with `ours` samples a pixel, its levels measured in groups of
     /// `n` where it has at least one.
     fn get_at(&mut self, variant: Variant, ours: u32, n: u32) -> &Moments {
-        let (scene, w, h) = (self.scene, self.picture.width, self.picture.height);
-        let encoding = book_encoding(scene, self.picture.maxval);
+        let (scene, w, h, maxval) = (
+            self.scene,
+            self.picture.width,
+            self.picture.height,
+            self.picture.maxval,
+        );
+        let encoding = book_encoding(scene, maxval);
         let bar = &self.bar;
         self.cache.entry((variant, ours, n)).or_insert_with(|| {
             let s = chapters::settings(scene, w, h, ours, SEED);
@@ -137,7 +144,10 @@ impl Renders<'_> {
                     samples: n,
                     level: &level,
                 });
-            let m = chapters::moments_grouped(scene, variant, &s, grouping);
+            let grouped = grouping.map(|g| (g.samples, maxval));
+            let m = kept::render(scene, variant, &s, grouped, || {
+                chapters::moments_grouped(scene, variant, &s, grouping)
+            });
             bar.inc(1);
             m
         })
@@ -158,7 +168,10 @@ pub fn expected_render(
     let encoding = book_encoding(scene, maxval);
     if scene.book_samples().is_none() {
         let s = chapters::settings(scene, width, height, 1, SEED);
-        return expected(&chapters::moments(scene, variant, &s), encoding, 1);
+        let m = kept::render(scene, variant, &s, None, || {
+            chapters::moments(scene, variant, &s)
+        });
+        return expected(&m, encoding, 1);
     }
     let level = |c: f64| encoding.level(c);
     let s = chapters::settings(scene, width, height, ours_for(samples), SEED);
@@ -166,7 +179,9 @@ pub fn expected_render(
         samples,
         level: &level,
     };
-    let m = chapters::moments_grouped(scene, variant, &s, Some(grouping));
+    let m = kept::render(scene, variant, &s, Some((samples, maxval)), || {
+        chapters::moments_grouped(scene, variant, &s, Some(grouping))
+    });
     expected_measured(&m, encoding, samples)
 }
 

@@ -5,7 +5,7 @@ use crate::book::random::{PixelRng, uniform};
 use crate::book::vec3::Color;
 
 /// Where in a pixel its samples fall.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Sampling {
     /// One sample at the pixel's lower-left corner, u = i/nx, v = j/ny (chapters 1 to 5).
     PixelCorner,
