@@ -21,7 +21,7 @@ use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
 use common::editions::methods::Methods;
 use common::editions::picture::StageSampler;
-use common::editions::stage::{self as later, Picture, Stage};
+use common::editions::stage::{self as later, Picture, Rand, Stage};
 use common::museum::bug::Exhibit;
 use common::plumbing::render::{RenderSettings, render};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -64,6 +64,9 @@ pub struct Variant {
     /// With `counted`, only the picture's columns `x0..x0 + n` are rendered (a strip of a
     /// composite), `(x0, n)`.
     pub columns: Option<(u32, u32)>,
+    /// A later edition's cover with its small spheres drawn by this C library's `rand()`
+    /// (the published pictures' were Microsoft's).
+    pub layout: Option<Rand>,
 }
 
 /// Each pixel's mean linear colour and the unbiased variance of its samples, top row first.
@@ -316,9 +319,13 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
             (true, true) => image_aspect,
             (true, false) => book_aspect,
         };
-        let stage = match (variant.reflectance, stage.picture) {
-            (Some(r), Picture::Traced(later::World::Diffuse(_))) => Stage {
+        let stage = match (variant.reflectance, variant.layout, stage.picture) {
+            (Some(r), _, Picture::Traced(later::World::Diffuse(_))) => Stage {
                 picture: Picture::Traced(later::World::Diffuse(f64::from(r) / 100.0)),
+                ..*stage
+            },
+            (_, Some(rand), Picture::Traced(later::World::Cover(_))) => Stage {
+                picture: Picture::Traced(later::World::Cover(rand)),
                 ..*stage
             },
             _ => *stage,

@@ -1,9 +1,11 @@
 //! Beyond the book: reading the learner's picture, PPM (P3 or P6, any maxval, comments in the
-//! header) or PNG, through the `image` crate's decoders, into the file's own levels.
+//! header), PNG or JPEG, through the `image` crate's decoders, into the file's own levels. A
+//! JPEG's quantiser steps are read too: they say how far its compression may move a block.
 //!
 //! A 16-bit PNG or a PPM of maxval above 255 is converted, not refused: it is judged in its own
 //! levels (0 to 65535, or 0 to maxval), with the book's quantisation scaled to them.
 
+use image::codecs::jpeg::JpegDecoder;
 use image::codecs::png::PngDecoder;
 use image::codecs::pnm::PnmDecoder;
 use image::{ColorType, ImageDecoder, Limits};
@@ -28,6 +30,18 @@ pub struct Picture {
     /// How many values of a text file were maxval + 1 (the wrapping mistake written as text,
     /// int(256*c) giving 256), read as maxval, as a forgiving viewer shows them.
     pub past_maxval: u64,
+    /// The compression of a JPEG, which is not noise: `None` for a lossless file.
+    pub jpeg: Option<Jpeg>,
+}
+
+/// What a JPEG file says of its compression.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Jpeg {
+    /// The quantiser step of the mean (DC) of an 8x8 block: of the luma, and the largest of the
+    /// two chroma channels'.
+    pub steps: [u16; 2],
+    /// Whether the chroma is kept at a lower resolution than the luma (4:2:0, 4:2:2).
+    pub subsampled: bool,
 }
 
 impl Picture {
@@ -38,14 +52,16 @@ impl Picture {
     }
 }
 
-/// Decodes a PPM or PNG file's bytes; the error is one line saying what is wrong.
+/// Decodes a PPM, PNG or JPEG file's bytes; the error is one line saying what is wrong.
 pub fn decode(bytes: &[u8]) -> Result<Picture, String> {
     if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
         decode_png(bytes)
+    } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        decode_jpeg(bytes)
     } else if bytes.len() >= 2 && bytes[0] == b'P' && (b'1'..=b'7').contains(&bytes[1]) {
         decode_pnm(bytes)
     } else {
-        Err("not a PPM or PNG image (it starts with neither P3/P6 nor the PNG signature)".into())
+        Err("not a PPM, PNG or JPEG image (it starts with none of P3/P6, the PNG signature and the JPEG marker)".into())
     }
 }
 
@@ -112,6 +128,7 @@ fn decode_pnm(bytes: &[u8]) -> Result<Picture, String> {
         maxval,
         levels,
         past_maxval: 0,
+        jpeg: None,
     })
 }
 
@@ -166,6 +183,7 @@ fn past_maxval(
         maxval,
         levels,
         past_maxval: over,
+        jpeg: None,
     })
 }
 
@@ -192,6 +210,98 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
         maxval: if sixteen { 65535 } else { 255 },
         levels: widen(&buf, color)?,
         past_maxval: 0,
+        jpeg: None,
+    })
+}
+
+fn decode_jpeg(bytes: &[u8]) -> Result<Picture, String> {
+    let jpeg = jpeg_tables(bytes)?;
+    let mut limits = Limits::default();
+    limits.max_image_width = Some(MAX_SIDE);
+    limits.max_image_height = Some(MAX_SIDE);
+    limits.max_alloc = Some(MAX_PIXELS * 8 * 2);
+    let mut decoder = JpegDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad JPEG", &e))?;
+    let (width, height) = decoder.dimensions();
+    check_size(width, height)?;
+    decoder
+        .set_limits(limits)
+        .map_err(|e| one_line("bad JPEG", &e))?;
+    let color = decoder.color_type();
+    let mut buf = vec![0u8; decoder.total_bytes() as usize];
+    decoder
+        .read_image(&mut buf)
+        .map_err(|e| one_line("bad JPEG data", &e))?;
+    Ok(Picture {
+        width,
+        height,
+        maxval: 255,
+        levels: widen(&buf, color)?,
+        past_maxval: 0,
+        jpeg: Some(jpeg),
+    })
+}
+
+/// The DC quantiser steps of a JPEG's components and its chroma subsampling, from its marker
+/// segments (DQT, the quantisation tables; SOF, the frame's components and their tables).
+fn jpeg_tables(bytes: &[u8]) -> Result<Jpeg, String> {
+    let bad = |what: &str| format!("bad JPEG: {what}");
+    let mut dc = [None::<u16>; 4];
+    // (sampling factors, table) of each component, in the frame's order.
+    let mut components = Vec::new();
+    let mut at = 2;
+    // The tables may come before or after the frame header; the scan's data follows both.
+    while at + 4 <= bytes.len() && bytes[at + 1] != 0xDA {
+        if bytes[at] != 0xFF {
+            return Err(bad("a marker segment is cut short"));
+        }
+        let marker = bytes[at + 1];
+        let len = usize::from(u16::from_be_bytes([bytes[at + 2], bytes[at + 3]]));
+        let body = bytes
+            .get(at + 4..at + 2 + len)
+            .ok_or_else(|| bad("a marker segment runs past the end"))?;
+        match marker {
+            0xDB => {
+                let mut t = body;
+                while let Some((&pq_tq, rest)) = t.split_first() {
+                    let wide = pq_tq >> 4 == 1;
+                    let size = if wide { 128 } else { 64 };
+                    let table = rest.get(..size).ok_or_else(|| bad("a short table"))?;
+                    let first = if wide {
+                        u16::from_be_bytes([table[0], table[1]])
+                    } else {
+                        u16::from(table[0])
+                    };
+                    dc[usize::from(pq_tq & 3)] = Some(first);
+                    t = &rest[size..];
+                }
+            }
+            // Baseline, extended and progressive frames.
+            0xC0..=0xC2 => {
+                let n = usize::from(*body.get(5).ok_or_else(|| bad("a short frame header"))?);
+                for c in 0..n {
+                    let comp = body
+                        .get(6 + 3 * c..9 + 3 * c)
+                        .ok_or_else(|| bad("a short frame header"))?;
+                    components.push((comp[1], usize::from(comp[2] & 3)));
+                }
+            }
+            0xC3 | 0xC5..=0xC7 | 0xCB | 0xCD..=0xCF => {
+                return Err("a lossless or hierarchical JPEG: the check reads baseline and progressive JPEGs".into());
+            }
+            _ => {}
+        }
+        at += 2 + len;
+    }
+    let step = |c: &(u8, usize)| dc[c.1].ok_or_else(|| bad("a component's table is missing"));
+    let luma = step(components.first().ok_or_else(|| bad("no frame header"))?)?;
+    let mut chroma = 0;
+    for c in components.iter().skip(1) {
+        chroma = chroma.max(step(c)?);
+    }
+    let subsampled = components.iter().skip(1).any(|c| c.0 != components[0].0);
+    Ok(Jpeg {
+        steps: [luma, chroma],
+        subsampled,
     })
 }
 

@@ -44,8 +44,9 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     for (m, n) in means.iter_mut().zip(&counts) {
         *m = m.map(|v| v / f64::from(*n));
     }
-    // The distance of a coarse render's moments from the picture's block means.
-    let distance = |m: &Moments, scene: Scene| -> f64 {
+    // The distance of a coarse render's moments from the picture's block means, and the part
+    // of it our own noise adds.
+    let distance = |m: &Moments, scene: Scene| -> (f64, f64) {
         let enc = Encoding {
             maxval: 255,
             ..book_encoding(scene, 255)
@@ -97,7 +98,23 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 .sum();
             d = d.min(sum);
         }
-        d / (3.0 * f64::from(sw * sh))
+        // Our coarse means are noisy too: their share of the squared difference.
+        let noise: f64 = m
+            .mean
+            .iter()
+            .zip(&m.raw_variance)
+            .map(|(c, v)| {
+                (0..3)
+                    .map(|k| {
+                        let sd = (v[k] / f64::from(m.samples.max(1))).sqrt();
+                        let (lo, hi) = (enc.level((c[k] - sd).max(0.0)), enc.level(c[k] + sd));
+                        ((hi - lo) / 2.0).powi(2)
+                    })
+                    .sum::<f64>()
+            })
+            .sum();
+        let blocks = 3.0 * f64::from(sw * sh);
+        (d / blocks, noise / blocks)
     };
     // A block of a partial edge covers less than f pixels: render at the size that keeps the
     // image's aspect, which is what a block grid of w/f by h/f pixels sees.
@@ -126,7 +143,18 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 });
             let mut d = std::iter::once(variant)
                 .chain(versions)
-                .map(|v| distance(&coarse(scene, v, &settings), scene))
+                .map(|v| {
+                    let (d, noise) = distance(&coarse(scene, v, &settings), scene);
+                    // Where our noise is most of the distance, as where each sample is black
+                    // or not (v3's sticking acne), again with more samples.
+                    if 2.0 * noise > d {
+                        let more = chapters::settings(scene, sw, sh, 4 * SAMPLES, SEED)
+                            .jittered(4 * SAMPLES);
+                        distance(&coarse(scene, v, &more), scene).0
+                    } else {
+                        d
+                    }
+                })
                 .fold(f64::MAX, f64::min);
             // A published composite of strips (v4's gamut pictures), strip by strip.
             if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
@@ -148,7 +176,7 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                     let k = ((f64::from(x) / strip) as usize).min(strips.len() - 1);
                     *m = renders[k].mean[i];
                 }
-                d = d.min(distance(&composite, scene));
+                d = d.min(distance(&composite, scene).0);
             }
             (scene, d)
         })

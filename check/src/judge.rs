@@ -30,7 +30,7 @@ pub struct Place {
     pub x1: u32,
     /// One past the bottom row.
     pub y1: u32,
-    /// The channel (0 red, 1 green, 2 blue).
+    /// The channel (0 red, 1 green, 2 blue; 3 the luma of a JPEG's blocks).
     pub channel: usize,
     /// The signed z-score, or the level difference for exact comparisons.
     pub z: f64,
@@ -41,7 +41,7 @@ impl Place {
     #[must_use]
     pub fn describe(&self) -> String {
         let side = if self.z > 0.0 { "lighter" } else { "darker" };
-        let ch = ["red", "green", "blue"][self.channel];
+        let ch = ["red", "green", "blue", "luma"][self.channel];
         if self.x1 - self.x0 == 1 && self.y1 - self.y0 == 1 {
             format!(
                 "at pixel ({}, {}) from the top left, {ch} {side}",

@@ -8,7 +8,7 @@ use crate::mistake::{Change, Mistake, render, version, version_at};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
-use common::editions::stage::{Levels, Picture, Published, Stage, World, all};
+use common::editions::stage::{Levels, Picture, Published, Rand, Stage, World, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
 pub const NAMES: [(&str, &str); 11] = [
@@ -334,6 +334,18 @@ pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
             "as-the-program",
             "the book's own version, not its listing: v4's program's metal adds fuzz * random_in_unit_sphere() where the text adds a unit vector (src/InOneWeekend/material.h)",
             with(Methods { fuzz: Fuzz::InBall, ..m }),
+        ));
+    }
+    if let (Some(p), Picture::Traced(World::Cover(_))) = (stage.published, stage.picture) {
+        // The published covers' small spheres came from Microsoft's rand().
+        let published = Variant {
+            layout: Some(Rand::Msvc),
+            ..Variant::default()
+        };
+        own.push(version(
+            "as-published",
+            &format!("the book's own version, not its listing: {}", p.note),
+            published,
         ));
     }
     if let (Edition::V4, Picture::Traced(World::Cover(_))) = (e, stage.picture) {

@@ -9,6 +9,7 @@
 
 pub mod chapters;
 pub mod composite;
+pub mod compressed;
 pub mod decode;
 pub mod detect;
 pub mod diff;
@@ -26,6 +27,8 @@ pub mod scene;
 pub use decode::{Picture, decode};
 pub use run::{Outcome, Request};
 pub use scene::Scene;
+
+use common::editions::picture::height_for;
 
 /// How many of the nearest scenes are checked in full when no chapter is given.
 const TRIED: usize = 3;
@@ -118,11 +121,26 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
     // The unsampled scenes cost a sample a pixel: every near one is tried, not counted among
     // the few, and of those that match the one nearest to the levels wins (v3's and v4's red
     // spheres differ only at their edges).
+    // A scene drawn at the picture's shape is the likelier reading: of two that match (2016's
+    // chapter 6 and v4's Image 6 draw the same normals at 2:1), it wins.
+    let shaped = |s: Scene| match s.stage() {
+        // The height the edition's program gives the picture's width.
+        Some(stage) => height_for(stage, picture.width) == picture.height,
+        None => {
+            let (w, h) = s.book_size();
+            u64::from(w) * u64::from(picture.height) == u64::from(h) * u64::from(picture.width)
+        }
+    };
+    // The near scenes, those of the picture's shape first, each kind nearest first.
+    let cutoff = 2.0 * best.1 + 4.0;
+    let mut near: Vec<(Scene, f64)> = near.into_iter().filter(|n| n.1 <= cutoff).collect();
+    near.sort_by_key(|n| !shaped(n.0));
     let mut begun = Vec::new();
     let mut exact: Option<run::Begun<'_>> = None;
+    let mut unshaped: Option<run::Begun<'_>> = None;
     let mut sampled = 0;
-    for &(scene, distance) in &near {
-        if distance > 2.0 * best.1 + 4.0 || (sampled == TRIED && exact.is_some()) {
+    for &(scene, _) in &near {
+        if sampled == TRIED && exact.is_some() {
             break;
         }
         let unsampled = scene.book_samples().is_none();
@@ -138,6 +156,11 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
         }
         // An exact match already found is the stronger: no noisy picture matches to a level.
         if b.matches() && exact.is_none() {
+            if !shaped(scene) {
+                sampled += 1;
+                unshaped.get_or_insert(b);
+                continue;
+            }
             let mut outcome = b.finish();
             outcome.notes.insert(0, looks_like(scene));
             return outcome;
@@ -147,7 +170,7 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
         }
         begun.push(b);
     }
-    if let Some(b) = exact {
+    if let Some(b) = exact.or(unshaped) {
         let mut outcome = b.finish();
         outcome.notes.insert(0, looks_like(outcome.scene));
         return outcome;
@@ -155,17 +178,13 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
     // A mistake of a scene drawn at the picture's shape explains it before one of a scene of
     // another shape (a 2016 chapter 7 picture with the true Lambertian is also v4's Image 10
     // written with gamma, but at 2016's size it is the 2016 reader's mistake).
-    let shaped = |o: &Outcome| {
-        let (w, h) = o.scene.book_size();
-        u64::from(w) * u64::from(picture.height) == u64::from(h) * u64::from(picture.width)
-    };
     let mut tried = Vec::new();
     let mut explained: Option<Outcome> = None;
     for b in begun {
         let mut outcome = b.finish();
         outcome.notes.insert(0, looks_like(outcome.scene));
         if outcome.fully_explained() {
-            if shaped(&outcome) {
+            if shaped(outcome.scene) {
                 return outcome;
             }
             explained.get_or_insert(outcome);

@@ -17,7 +17,7 @@ use std::process::ExitCode;
 #[derive(Parser, Debug)]
 #[command(version)]
 struct Args {
-    /// Your image: PPM (P3 or P6, any maxval) or PNG (8 or 16 bits); `-` reads stdin.
+    /// Your image: PPM (P3 or P6, any maxval), PNG (8 or 16 bits) or JPEG; `-` reads stdin.
     #[arg(required_unless_present = "list")]
     file: Option<PathBuf>,
     /// The chapter you rendered, 1 to 12 [default: the one the image is closest to]; with
@@ -145,7 +145,7 @@ fn run(args: &Args) -> Result<bool, String> {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
             Err(format!("cannot write the verdict: {e}"))
         }
-        _ => Ok(outcome.matches),
+        _ => Ok(outcome.right()),
     }
 }
 

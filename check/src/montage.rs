@@ -46,6 +46,7 @@ fn halves(picture: &Picture) -> Option<(Picture, Picture)> {
             .flat_map(|(x, y)| (0..3).map(move |k| picture.level(x, y, k)))
             .collect(),
         past_maxval: 0,
+        jpeg: None,
     };
     Some((half(0), half(w / 2)))
 }

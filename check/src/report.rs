@@ -16,7 +16,15 @@ pub fn verdict(file: &str, o: &Outcome) -> String {
     }
     figures.extend(o.notes.iter().cloned());
     let label = o.scene.label();
-    if o.matches {
+    if let (true, Some(wrong)) = (o.matches, o.scene.stage().and_then(|s| s.wrong)) {
+        let stage = o.scene.stage().expect("a stage");
+        format!(
+            "{file}: is {label}, \"{}\" ({}): {wrong} ({})",
+            stage.caption,
+            stage.section,
+            figures.join("; ")
+        )
+    } else if o.matches {
         format!("{file}: matches {label} ({})", figures.join("; "))
     } else {
         let (first, rest) = figures.split_first().expect("a figure");
@@ -81,8 +89,13 @@ pub fn list() -> String {
         for s in stage::all().iter().filter(|s| s.edition == edition) {
             let samples = s.samples.map_or("exact".to_owned(), |n| format!("{n} spp"));
             let (w, h) = s.size;
+            let wrong = if s.wrong.is_some() {
+                " (the text's picture of a mistake)"
+            } else {
+                ""
+            };
             out.push_str(&format!(
-                "  --image {}: {}, {w}x{h}, {samples}; {} (ch{:02} --edition {edition} --image {})\n",
+                "  --image {}: {}{wrong}, {w}x{h}, {samples}; {} (ch{:02} --edition {edition} --image {})\n",
                 s.image,
                 s.caption,
                 s.section,

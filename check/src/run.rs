@@ -1,6 +1,7 @@
 //! Beyond the book: one whole check, from a decoded picture to a verdict and ranked mistakes.
 
 use crate::chapters::{self, Moments, Variant};
+use crate::compressed::judge_compressed;
 use crate::decode::Picture;
 use crate::expect::{Encoding, Expected, Quantiser, expected, expected_in, expected_measured};
 use crate::judge::{Judgement, judge_exact, judge_noisy};
@@ -98,6 +99,13 @@ impl Outcome {
     #[must_use]
     pub fn fully_explained(&self) -> bool {
         self.explained.first().is_some_and(|r| r.judgement.pass)
+    }
+
+    /// Whether the picture is right: it matches an image the text does not show as wrong
+    /// (the editions' "Glass first" is the text's picture of a mistake).
+    #[must_use]
+    pub fn right(&self) -> bool {
+        self.matches && self.scene.stage().is_none_or(|s| s.wrong.is_none())
     }
 }
 
@@ -203,7 +211,7 @@ fn progress(request: &Request, renders: u64) -> Bar {
 #[must_use]
 pub fn book_encoding(scene: Scene, maxval: u32) -> Encoding {
     let quantiser = match scene.stage().map(|s| s.levels) {
-        None => Quantiser::Book,
+        None | Some(Levels::Book) => Quantiser::Book,
         Some(Levels::Fine) => Quantiser::Fine,
         Some(Levels::Clamped | Levels::ClampedGamma) => Quantiser::Clamped,
     };
@@ -222,7 +230,9 @@ pub fn tolerance(maxval: u32) -> f64 {
 }
 
 fn judge(picture: &Picture, scene: Scene, e: &Expected) -> Judgement {
-    if scene.book_samples().is_none() {
+    if let Some(jpeg) = picture.jpeg {
+        judge_compressed(picture, e, jpeg)
+    } else if scene.book_samples().is_none() {
         judge_exact(picture, e, tolerance(picture.maxval))
     } else {
         judge_noisy(picture, e)
@@ -334,7 +344,12 @@ pub fn check_scene(picture: &Picture, scene: Scene, request: &Request) -> Outcom
 #[must_use]
 pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun<'a> {
     let stated = request.samples.or(scene.book_samples());
-    let ours = stated.map_or(1, ours_for);
+    // A JPEG is judged by its blocks' means, which few samples of ours already pin down.
+    let ours = match (stated, picture.jpeg) {
+        (Some(_), Some(_)) => FIRST_LOOK,
+        (Some(n), None) => ours_for(n),
+        (None, _) => 1,
+    };
     let candidates = mistake::candidates(scene, picture.width, picture.height, picture.maxval);
     // The bar counts the book's render, the two sample counts tried when the noise says
     // another, and at most every rendered mistake's two looks; a check that needs fewer ends
@@ -357,8 +372,10 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
     };
     let book_expected = expected_measured(renders.get(Variant::default()), encoding, samples);
     let book = judge(picture, scene, &book_expected);
-    let estimate =
-        stated.and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
+    // Compression takes the noise out: a JPEG's samples are the listing's or the ones stated.
+    let estimate = stated
+        .filter(|_| picture.jpeg.is_none())
+        .and_then(|_| noise::estimate(picture, renders.get(Variant::default()), encoding));
     let mut notes = Vec::new();
     let (bw, bh) = scene.book_size();
     if (picture.width, picture.height) != (bw, bh) {

@@ -248,7 +248,7 @@ impl Scene {
     #[must_use]
     pub fn gamma_two(self) -> bool {
         match self.stage() {
-            Some(s) => s.levels == Levels::ClampedGamma,
+            Some(s) => matches!(s.levels, Levels::ClampedGamma | Levels::Book),
             None => self.chapter() >= 7,
         }
     }

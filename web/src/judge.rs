@@ -52,7 +52,7 @@ pub fn judge(
     let mut lines = vec![report::verdict(name, &outcome)];
     lines.extend(report::explanations(&outcome));
     Judged {
-        status: u8::from(!outcome.matches),
+        status: u8::from(!outcome.right()),
         mistakes: outcome
             .explained
             .iter()

@@ -348,6 +348,7 @@ fn strips_of_renders_side_by_side_are_judged_as_the_composite() {
             maxval: 255,
             levels: out.into_iter().map(u16::from).collect(),
             past_maxval: 0,
+            jpeg: None,
         }
     };
     let request = Request {

@@ -29,6 +29,7 @@ impl Levels {
             Levels::Fine => Gamma::Fine,
             Levels::Clamped => Gamma::Clamped,
             Levels::ClampedGamma => Gamma::ClampedTwo,
+            Levels::Book => Gamma::Two,
         }
     }
 }

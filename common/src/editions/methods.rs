@@ -57,6 +57,9 @@ pub enum Glass {
     /// Reflect also with Schlick's probability, from the cosine on the side the ray comes from
     /// (2016 took η·cos θ for a ray leaving the glass).
     Schlick,
+    /// "Glass first"'s: every ray bent as if leaving the glass (ratio η, about the normal
+    /// against it), so it turns back out; absorbed where that has no solution.
+    WrongSide,
 }
 
 /// The methods one numbered image of an edition is drawn with.
@@ -125,9 +128,10 @@ impl Scattering for Methods {
                 } else {
                     refractive_index
                 };
+                let index = refractive_index;
                 (
                     Color::ONE,
-                    self.through_glass(ray.direction, normal, ratio, rng),
+                    self.through_glass(ray.direction, normal, (ratio, index), rng)?,
                 )
             }
         };
@@ -152,12 +156,27 @@ impl Methods {
         }
     }
 
-    /// The ray's way on through glass, `normal` against it, `ratio` = η₁/η₂.
-    fn through_glass(self, direction: Vec3, normal: Vec3, ratio: f64, rng: &mut PixelRng) -> Vec3 {
+    /// The ray's way on through glass, `normal` against it, `ratio` = η₁/η₂; `None` where
+    /// the glass absorbs it.
+    fn through_glass(
+        self,
+        direction: Vec3,
+        normal: Vec3,
+        (ratio, index): (f64, f64),
+        rng: &mut PixelRng,
+    ) -> Option<Vec3> {
         let unit = direction.normalize();
         let cos = (-unit.dot(normal)).min(1.0);
         let refracted = refract(unit, normal, ratio);
-        match (self.glass, refracted) {
+        Some(match (self.glass, refracted) {
+            (Glass::WrongSide, _) => {
+                let across = index * (unit + cos * normal);
+                let k = 1.0 - across.length_squared();
+                if k <= 0.0 {
+                    return None;
+                }
+                across + k.sqrt() * normal
+            }
             (Glass::AlwaysRefract, None) => {
                 // The listing's refraction with |1 − r⊥²| under the root.
                 let across = ratio * (unit + cos * normal);
@@ -174,7 +193,7 @@ impl Methods {
                 }
             }
             (_, None) => reflect(unit, normal),
-        }
+        })
     }
 }
 
@@ -212,14 +231,50 @@ mod tests {
         let mut rng = pixel_rng(1, 1);
         for glass in [Glass::TotalInternalReflection, Glass::Schlick] {
             let m = Methods { glass, ..ALL };
-            let out = m.through_glass(d, normal, 1.5, &mut rng);
+            let out = m.through_glass(d, normal, (1.5, 1.5), &mut rng).unwrap();
             assert!((out - reflect(d, normal)).length() < 1e-12, "{glass:?}");
         }
         let m = Methods {
             glass: Glass::AlwaysRefract,
             ..ALL
         };
-        assert!(m.through_glass(d, normal, 1.5, &mut rng).dot(normal) < 0.0);
+        let out = m.through_glass(d, normal, (1.5, 1.5), &mut rng).unwrap();
+        assert!(out.dot(normal) < 0.0);
+    }
+
+    #[test]
+    fn glass_first_turns_every_ray_back_out_and_absorbs_past_one_over_its_index() {
+        // Entering glass of 1.1 (ratio 1/1.1) from above at 30° and at 70° from the normal.
+        let normal = Vec3::new(0.0, 1.0, 0.0);
+        let at = |deg: f64| Vec3::new(deg.to_radians().sin(), -deg.to_radians().cos(), 0.0);
+        let mut rng = pixel_rng(1, 1);
+        let wrong = Methods {
+            glass: Glass::WrongSide,
+            ..ALL
+        };
+        let right = Methods {
+            glass: Glass::TotalInternalReflection,
+            ..ALL
+        };
+        let entering = (1.0 / 1.1, 1.1);
+        for deg in [30.0, 70.0] {
+            // The right glass takes the ray in; it never reflects on the way in.
+            let into = right
+                .through_glass(at(deg), normal, entering, &mut rng)
+                .unwrap();
+            assert!(into.dot(normal) < 0.0);
+        }
+        // The wrong one sends it back out, bent away from the mirror direction by the index.
+        let out = wrong
+            .through_glass(at(30.0), normal, entering, &mut rng)
+            .unwrap();
+        assert!(out.dot(normal) > 0.0);
+        assert!((out.x - 1.1 * 0.5).abs() < 1e-12);
+        // sin 70° · 1.1 > 1: no direction, absorbed (the black rims).
+        assert_eq!(
+            wrong.through_glass(at(70.0), normal, entering, &mut rng),
+            None
+        );
     }
 
     #[test]

@@ -23,6 +23,9 @@ pub enum World {
     Glass(Option<f64>),
     /// The camera chapter's first: a blue and a red sphere side by side, no ground.
     Wide,
+    /// The picture both editions show as "Glass first", from the 2016 era: the centre and the
+    /// left sphere glass of index 1.1, the right metal of fuzz 0.
+    GlassFirst,
     /// The final scene, its small spheres from this C library's `rand()`.
     Cover(Rand),
 }
@@ -46,7 +49,7 @@ impl World {
         match self {
             World::Metal(left, right) => left > 0.0 || right > 0.0,
             World::AllGlass | World::Cover(_) => true,
-            World::Diffuse(_) | World::Glass(_) | World::Wide => false,
+            World::Diffuse(_) | World::Glass(_) | World::GlassFirst | World::Wide => false,
         }
     }
 }
@@ -123,6 +126,8 @@ pub enum Levels {
     Clamped,
     /// The same after gamma 2 (`sqrt`).
     ClampedGamma,
+    /// 2016's `int(255.99 · sqrt(c))`: the 2016-era picture both editions reuse.
+    Book,
 }
 
 /// One numbered image of an edition.
@@ -155,6 +160,8 @@ pub struct Stage {
     pub levels: Levels,
     /// Where the published picture was made by other code than its listing, what differs.
     pub published: Option<Published>,
+    /// Where the text shows the picture as wrong (it has no listing), what made it.
+    pub wrong: Option<&'static str>,
 }
 
 /// How a published picture was made where its listing would not make it.
@@ -271,6 +278,30 @@ const BASE: Stage = Stage {
     methods: V4,
     levels: Levels::ClampedGamma,
     published: None,
+    wrong: None,
+};
+
+/// "Glass first" (v3's Image 13, v4's 15): the text's example of a refraction gone wrong, a
+/// 2016-era picture. Fitted to it (docs/editions/disagreements.md, D-all-3), since no code of
+/// the books' makes it: every ray is bent as if leaving the glass, so none enters.
+const GLASS_FIRST: Stage = Stage {
+    caption: "Glass first",
+    chapter: 9,
+    size: (200, 100),
+    aspect: (2, 1),
+    // Its file is a 254-colour palette, whose rounding looks like the noise of about 85 spp; a
+    // fit on the palette's own colours puts the render at 250 to 300.
+    samples: Some(100),
+    picture: Picture::Traced(World::GlassFirst),
+    methods: Methods {
+        glass: Glass::WrongSide,
+        ..V4
+    },
+    levels: Levels::Book,
+    wrong: Some(
+        "the text's own example of glass gone wrong (\"Is that right? ... But no, it isn't right\"): every ray is refracted as if it were leaving the glass, with index 1.1, so none enters and the world is not flipped; where that refraction fails the ray is absorbed, the black rims",
+    ),
+    ..BASE
 };
 
 const fn p(x: f64, y: f64, z: f64) -> Point3 {
@@ -330,7 +361,7 @@ const GAMUT: Option<Published> = Some(Published {
 /// √27: v3's lens from (3, 3, 2) focuses on (0, 0, −1), √27 away.
 const V3_FOCUS: f64 = 5.196_152_422_706_632;
 
-static STAGES: [Stage; 42] = [
+static STAGES: [Stage; 44] = [
     // v3.2.3
     Stage {
         caption: "First PPM image",
@@ -465,6 +496,12 @@ static STAGES: [Stage; 42] = [
     },
     Stage {
         edition: Edition::V3,
+        image: 13,
+        section: "10.1 Refraction",
+        ..GLASS_FIRST
+    },
+    Stage {
+        edition: Edition::V3,
         image: 14,
         caption: "Glass sphere that always refracts",
         section: "10.2 Snell's Law",
@@ -561,7 +598,7 @@ static STAGES: [Stage; 42] = [
         view: COVER_V3,
         methods: V3,
         published: made_otherwise(
-            "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v3's program renders 1200x675 at 10 spp",
+            "the book's picture (a JPEG) was rendered with Microsoft's rand(), whose small spheres lie elsewhere than glibc's",
         ),
         ..BASE
     },
@@ -713,6 +750,11 @@ static STAGES: [Stage; 42] = [
         ..BASE
     },
     Stage {
+        image: 15,
+        section: "11.1 Refraction",
+        ..GLASS_FIRST
+    },
+    Stage {
         image: 16,
         caption: "Glass sphere that always refracts",
         section: "11.2 Snell's Law",
@@ -812,7 +854,7 @@ static STAGES: [Stage; 42] = [
             focus: 10.0,
         },
         published: made_otherwise(
-            "the book's picture is a JPEG of a render whose small spheres came from Microsoft's rand(); v4's program renders at 10 spp with max_depth 20",
+            "the book's picture (a JPEG) was rendered with Microsoft's rand(), whose small spheres lie elsewhere than glibc's",
         ),
         ..BASE
     },
@@ -845,11 +887,17 @@ mod tests {
                 .map(|s| s.image)
                 .collect();
             assert!(numbers.windows(2).all(|w| w[0] < w[1]), "{numbers:?}");
-            let last = *numbers.last().unwrap();
-            assert_eq!(last, if edition == Edition::V3 { 21 } else { 23 });
+            // Every numbered image, from the first to the cover.
+            let last = if edition == Edition::V3 { 21 } else { 23 };
+            assert_eq!(numbers, (1..=last).collect::<Vec<_>>());
         }
-        // The images that are no render: v3's and v4's glass-first picture.
-        assert!(find(Edition::V3, 13).is_none() && find(Edition::V4, 15).is_none());
+        // The one image the text shows as wrong: v3's and v4's glass-first picture.
+        let wrong: Vec<_> = all()
+            .iter()
+            .filter(|s| s.wrong.is_some())
+            .map(|s| s.name())
+            .collect();
+        assert_eq!(wrong, ["v3's Image 13", "v4's Image 15"]);
         assert!(
             all()
                 .iter()

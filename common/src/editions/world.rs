@@ -70,6 +70,15 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
             ball(-1.0, 0.0, -1.0, 0.5, glass),
             gold(1.0),
         ],
+        World::GlassFirst => {
+            let glass = Material::dielectric(1.1);
+            vec![
+                ground,
+                ball(0.0, 0.0, -1.0, 0.5, glass),
+                ball(-1.0, 0.0, -1.0, 0.5, glass),
+                gold(0.0),
+            ]
+        }
         World::Glass(bubble) => {
             let mut list = vec![
                 ground,

@@ -1,0 +1,113 @@
+//! The later editions against a second implementation: `tests/reference/editions.cc`, a C++
+//! program written from the v3 and v4 texts with its own copy of glibc's `rand()`. Every image
+//! of both editions that it renders is found and matched without being told which, at a small
+//! size and few samples; each of its mistake switches, made there independently of the check,
+//! is named first. At the editions' own settings (400 wide, 100 spp; the covers at 400 wide)
+//! every image is checked by the ignored test below, which takes about half an hour:
+//! `cargo test --release -p check --test all -- --ignored at_the_editions_settings`.
+//!
+//! False alarms are controlled over the seeds, not at one: at the check's 1 % a correct picture
+//! is called wrong, so of the 42 images here four or more fail with probability 0.07 %
+//! (binomial, 42 at 1 %); a misfound image counts as a failure too.
+
+use crate::support::{account, check, first_mistake, program};
+use check::Scene;
+use common::editions::Edition;
+use common::editions::picture::height_for;
+use common::editions::stage::{Stage, all, find};
+use std::process::Command;
+
+/// The file the program writes of `stage` at `width` (the edition's height for it).
+fn render(stage: &Stage, width: u32, samples: u32, seed: u64, defines: &[&str]) -> Vec<u8> {
+    let edition = match stage.edition {
+        Edition::V3 => "v3",
+        Edition::V4 => "v4",
+    };
+    let out = Command::new(program("editions", defines))
+        .args([edition.to_owned(), stage.image.to_string()])
+        .args([width, height_for(stage, width), samples].map(|n| n.to_string()))
+        .arg(seed.to_string())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stage.name());
+    out.stdout
+}
+
+/// The images the program draws: all but "Glass first", which has no listing.
+fn drawn() -> impl Iterator<Item = &'static Stage> {
+    all().iter().filter(|s| s.wrong.is_none())
+}
+
+/// Checks every image at `width` and `samples`; at most `allowed` may fail.
+fn every_image_matches(width: u32, samples: u32, seed: u64, allowed: usize) {
+    let failed: Vec<String> = drawn()
+        .filter_map(|stage| {
+            let file = render(stage, width, samples, seed, &[]);
+            let o = check(&file, None, Some(samples));
+            let found = o
+                .scene
+                .stage()
+                .is_some_and(|s| s == stage || check::later::same_picture(stage).contains(&s));
+            (!(o.matches && found)).then(|| format!("{}: {}", stage.name(), account(&o)))
+        })
+        .collect();
+    assert!(
+        failed.len() <= allowed,
+        "{} of {} called wrong or misfound:\n{}",
+        failed.len(),
+        drawn().count(),
+        failed.join("\n")
+    );
+}
+
+#[test]
+fn the_programs_images_are_found_and_match() {
+    every_image_matches(96, 20, 3, 3);
+}
+
+#[test]
+#[ignore = "about half an hour: the editions' own settings"]
+fn at_the_editions_settings() {
+    every_image_matches(400, 100, 7, 3);
+}
+
+#[test]
+fn the_programs_mistakes_are_named_first() {
+    for (define, edition, image, name) in [
+        ("LEARNER_ACNE", Edition::V4, 9, "acne"),
+        (
+            "LEARNER_HEMISPHERE_DIFFUSE",
+            Edition::V4,
+            10,
+            "hemisphere-diffuse",
+        ),
+        ("LEARNER_IN_BALL_DIFFUSE", Edition::V3, 9, "in-ball-diffuse"),
+        (
+            "LEARNER_FUZZ_UNIT_VECTOR",
+            Edition::V3,
+            12,
+            "fuzz-unit-vector",
+        ),
+        (
+            "LEARNER_GLASS_ALWAYS_REFRACTS",
+            Edition::V4,
+            18,
+            "glass-always-refracts",
+        ),
+        (
+            "LEARNER_GLASS_WITH_SCHLICK",
+            Edition::V3,
+            15,
+            "glass-with-schlick",
+        ),
+        ("LEARNER_EARLY_GAMMA", Edition::V4, 10, "early-gamma"),
+        ("LEARNER_UPSIDE_DOWN", Edition::V3, 18, "upside-down"),
+        ("LEARNER_CHANNEL_ORDER", Edition::V4, 19, "channel-order"),
+    ] {
+        let stage = find(edition, image).unwrap();
+        let file = render(stage, 160, 30, 11, &[define]);
+        let o = check(&file, Some(Scene::of_stage(stage)), Some(30));
+        assert!(!o.matches, "{define} passes: {}", account(&o));
+        assert_eq!(first_mistake(&o), Some(name), "{define}: {}", account(&o));
+    }
+}
