@@ -119,7 +119,7 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     // A block of a partial edge covers less than f pixels: render at the size that keeps the
     // image's aspect, which is what a block grid of w/f by h/f pixels sees.
     let scenes = among.map_or_else(Scene::every, <[Scene]>::to_vec);
-    let mut out: Vec<(Scene, f64)> = scenes
+    let out: Vec<(Scene, f64, Vec<Variant>)> = scenes
         .into_iter()
         .map(|scene| {
             let settings = chapters::settings(scene, sw, sh, SAMPLES, SEED).jittered(SAMPLES);
@@ -141,21 +141,16 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                     }),
                     _ => None,
                 });
-            let mut d = std::iter::once(variant)
-                .chain(versions)
-                .map(|v| {
-                    let (d, noise) = distance(&coarse(scene, v, &settings), scene);
-                    // Where our noise is most of the distance, as where each sample is black
-                    // or not (v3's sticking acne), again with more samples.
-                    if 2.0 * noise > d {
-                        let more = chapters::settings(scene, sw, sh, 4 * SAMPLES, SEED)
-                            .jittered(4 * SAMPLES);
-                        distance(&coarse(scene, v, &more), scene).0
-                    } else {
-                        d
-                    }
-                })
-                .fold(f64::MAX, f64::min);
+            let mut d = f64::MAX;
+            // The ways of drawing it whose distance is mostly our own noise.
+            let mut noisy = Vec::new();
+            for v in std::iter::once(variant).chain(versions) {
+                let (dv, noise) = distance(&coarse(scene, v, &settings), scene);
+                d = d.min(dv);
+                if 2.0 * noise > dv {
+                    noisy.push(v);
+                }
+            }
             // A published composite of strips (v4's gamut pictures), strip by strip.
             if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
                 let renders: Vec<Arc<Moments>> = strips
@@ -178,11 +173,31 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 }
                 d = d.min(distance(&composite, scene).0);
             }
-            (scene, d)
+            (scene, d, noisy)
+        })
+        .collect();
+    // A scene too far to be tried only because our few samples of it are noisy, as where each
+    // sample is black or not (v3's sticking acne), is looked at again with more.
+    let best = out.iter().map(|o| o.1).fold(f64::MAX, f64::min);
+    let more = |scene| chapters::settings(scene, sw, sh, 4 * SAMPLES, SEED).jittered(4 * SAMPLES);
+    let mut out: Vec<(Scene, f64)> = out
+        .into_iter()
+        .map(|(scene, d, noisy)| {
+            let again = noisy
+                .into_iter()
+                .filter(|_| !near_enough(d, best))
+                .map(|v| distance(&coarse(scene, v, &more(scene)), scene).0);
+            (scene, again.fold(d, f64::min))
         })
         .collect();
     out.sort_by(|a, b| a.1.total_cmp(&b.1));
     out
+}
+
+/// Whether a scene at distance `d` is near enough to the nearest, at `best`, to be checked.
+#[must_use]
+pub fn near_enough(d: f64, best: f64) -> bool {
+    d <= 2.0 * best + 4.0
 }
 
 /// The coarse render of `scene` drawn with `variant`, kept for the next picture of its size.

@@ -132,8 +132,10 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
         }
     };
     // The near scenes, those of the picture's shape first, each kind nearest first.
-    let cutoff = 2.0 * best.1 + 4.0;
-    let mut near: Vec<(Scene, f64)> = near.into_iter().filter(|n| n.1 <= cutoff).collect();
+    let mut near: Vec<(Scene, f64)> = near
+        .into_iter()
+        .filter(|n| detect::near_enough(n.1, best.1))
+        .collect();
     near.sort_by_key(|n| !shaped(n.0));
     let mut begun = Vec::new();
     let mut exact: Option<run::Begun<'_>> = None;

@@ -10,7 +10,7 @@
 //! is called wrong, so of the 42 images here four or more fail with probability 0.07 %
 //! (binomial, 42 at 1 %); a misfound image counts as a failure too.
 
-use crate::support::{account, check, first_mistake, program};
+use crate::support::{account, check, first_mistake, program, two_of_three};
 use check::Scene;
 use common::editions::Edition;
 use common::editions::picture::height_for;
@@ -120,4 +120,18 @@ fn the_programs_mistakes_are_named_first() {
         assert!(!o.matches, "{define} passes: {}", account(&o));
         assert_eq!(first_mistake(&o), Some(name), "{define}: {}", account(&o));
     }
+}
+
+#[test]
+fn sticking_acne_is_found_through_the_noise_of_its_coarse_look() {
+    // v3's Image 8: each sample of an acned surface is black or not, so a coarse look of few
+    // samples is far from the picture; it was found as v4's Image 12 before it looked again.
+    let stage = find(Edition::V3, 8).unwrap();
+    two_of_three(|k| {
+        let o = check(&render(stage, 160, 32, 20 + k, &[]), None, Some(32));
+        match (o.matches, o.scene.stage()) {
+            (true, Some(s)) if s == stage => Ok(()),
+            _ => Err(account(&o)),
+        }
+    });
 }
