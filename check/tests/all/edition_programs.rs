@@ -3,7 +3,7 @@
 //! of both editions that it renders is found and matched without being told which, at a small
 //! size and few samples; each of its mistake switches, made there independently of the check,
 //! is named first. At the editions' own settings (400 wide, 100 spp; the covers at 400 wide)
-//! every image is checked by the ignored test below, which takes about five minutes:
+//! every image is checked by the ignored test below, which takes five to seven minutes:
 //! `cargo test --release -p check --test all -- --ignored at_the_editions_settings`.
 //!
 //! False alarms are controlled over the seeds, not at one: at the check's 1 % a correct picture
@@ -76,7 +76,7 @@ fn the_programs_images_are_found_and_match() {
 }
 
 #[test]
-#[ignore = "about five minutes: the editions' own settings"]
+#[ignore = "five to seven minutes: the editions' own settings"]
 fn at_the_editions_settings() {
     every_image_matches(400, 100, 7, 3);
 }
