@@ -83,6 +83,8 @@ fn at_the_editions_settings() {
 
 #[test]
 fn the_programs_mistakes_are_named_first() {
+    // The editions' own methods; the image-level slips (gamma, rows, channels) are the same
+    // transforms for every edition and are named in the 2016 program's tests.
     for (define, edition, image, name) in [
         ("LEARNER_ACNE", Edition::V4, 9, "acne"),
         (
@@ -110,9 +112,6 @@ fn the_programs_mistakes_are_named_first() {
             15,
             "glass-with-schlick",
         ),
-        ("LEARNER_EARLY_GAMMA", Edition::V4, 10, "early-gamma"),
-        ("LEARNER_UPSIDE_DOWN", Edition::V3, 18, "upside-down"),
-        ("LEARNER_CHANNEL_ORDER", Edition::V4, 19, "channel-order"),
     ] {
         let stage = find(edition, image).unwrap();
         let file = render(stage, 160, 30, 11, &[define]);

@@ -111,16 +111,15 @@ fn without_the_rule_compression_would_be_called_a_difference() {
     let stage = v4(18);
     let file = jpeg(&rgb(stage, stage.methods, 5), 50, true);
     let mut picture = check::decode(&file).unwrap();
-    assert!(check(&file, Some(Scene::of_stage(stage)), None).matches);
+    let scene = Scene::of_stage(stage);
+    let request = Request {
+        scene: Some(scene),
+        among: None,
+        samples: Some(stage.samples.unwrap()),
+        progress: false,
+    };
+    // The book's picture judged, no mistakes ranked: as a JPEG it passes, as lossless not.
+    assert!(check::run::begin(&picture, scene, &request).matches());
     picture.jpeg = None;
-    let o = check::check(
-        &picture,
-        &Request {
-            scene: Some(Scene::of_stage(stage)),
-            among: None,
-            samples: Some(stage.samples.unwrap()),
-            progress: false,
-        },
-    );
-    assert!(!o.matches, "{}", account(&o));
+    assert!(!check::run::begin(&picture, scene, &request).matches());
 }
