@@ -12,8 +12,8 @@ use crate::judge::{ALPHA, Judgement, Place, ROUNDING_VARIANCE, sidak};
 /// The side of the blocks judged: a 4:2:0 file's unit of luma and chroma.
 pub const SIDE: u32 = 16;
 
-/// JFIF's luma weights of red, green and blue.
-const LUMA: [f64; 3] = [0.299, 0.587, 0.114];
+/// JFIF's luma weights of red, green and blue: the brightness the blocks are judged by.
+pub const LUMA: [f64; 3] = [0.299, 0.587, 0.114];
 
 /// A little more than the most, in levels, that compression moved a whole block's mean luma
 /// in the rule's measurement: a block farther off than this and its noise differs.

@@ -187,22 +187,32 @@ fn past_maxval(
     })
 }
 
-fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
+/// A decoder's whole image, within the check's limits: its size, layout and bytes; `what`
+/// names the format in an error.
+fn read_all(
+    mut decoder: impl ImageDecoder,
+    what: &str,
+) -> Result<(u32, u32, ColorType, Vec<u8>), String> {
     let mut limits = Limits::default();
     limits.max_image_width = Some(MAX_SIDE);
     limits.max_image_height = Some(MAX_SIDE);
     limits.max_alloc = Some(MAX_PIXELS * 8 * 2);
-    let mut decoder = PngDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad PNG", &e))?;
     let (width, height) = decoder.dimensions();
     check_size(width, height)?;
     decoder
         .set_limits(limits)
-        .map_err(|e| one_line("bad PNG", &e))?;
+        .map_err(|e| one_line(&format!("bad {what}"), &e))?;
     let color = decoder.color_type();
     let mut buf = vec![0u8; decoder.total_bytes() as usize];
     decoder
         .read_image(&mut buf)
-        .map_err(|e| one_line("bad PNG data", &e))?;
+        .map_err(|e| one_line(&format!("bad {what} data"), &e))?;
+    Ok((width, height, color, buf))
+}
+
+fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
+    let decoder = PngDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad PNG", &e))?;
+    let (width, height, color, buf) = read_all(decoder, "PNG")?;
     let sixteen = color.bytes_per_pixel() / color.channel_count() == 2;
     Ok(Picture {
         width,
@@ -216,21 +226,8 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, String> {
 
 fn decode_jpeg(bytes: &[u8]) -> Result<Picture, String> {
     let jpeg = jpeg_tables(bytes)?;
-    let mut limits = Limits::default();
-    limits.max_image_width = Some(MAX_SIDE);
-    limits.max_image_height = Some(MAX_SIDE);
-    limits.max_alloc = Some(MAX_PIXELS * 8 * 2);
-    let mut decoder = JpegDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad JPEG", &e))?;
-    let (width, height) = decoder.dimensions();
-    check_size(width, height)?;
-    decoder
-        .set_limits(limits)
-        .map_err(|e| one_line("bad JPEG", &e))?;
-    let color = decoder.color_type();
-    let mut buf = vec![0u8; decoder.total_bytes() as usize];
-    decoder
-        .read_image(&mut buf)
-        .map_err(|e| one_line("bad JPEG data", &e))?;
+    let decoder = JpegDecoder::new(Cursor::new(bytes)).map_err(|e| one_line("bad JPEG", &e))?;
+    let (width, height, color, buf) = read_all(decoder, "JPEG")?;
     Ok(Picture {
         width,
         height,

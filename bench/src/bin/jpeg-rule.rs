@@ -9,7 +9,7 @@
 //! root mean square, 99.9th percentile and largest), the check's allowance for that step, and
 //! how many blocks moved farther than it (the rule holds if none did).
 
-use check::compressed::{SIDE, allowance, compression_sd};
+use check::compressed::{LUMA, SIDE, allowance, compression_sd};
 use common::editions::picture::{StageSampler, height_for, settings};
 use common::editions::stage::all;
 use common::plumbing::render::render;
@@ -18,14 +18,6 @@ use std::collections::BTreeMap;
 
 /// The renders' width (each image's own height for it).
 const WIDTH: u32 = 192;
-/// Luma: what the check compares (1 and 2 measure the blue and red chroma instead).
-const CHANNEL: usize = 0;
-
-/// JFIF's luma and chroma of 8-bit RGB levels.
-fn luma_chroma([r, g, b]: [f64; 3]) -> [f64; 3] {
-    let y = 0.299 * r + 0.587 * g + 0.114 * b;
-    [y, 0.564 * (b - y), 0.713 * (r - y)]
-}
 
 fn main() {
     let seeds: u64 = std::env::args()
@@ -51,25 +43,23 @@ fn main() {
                         .encode(&rgb, w as u16, h as u16, ColorType::Rgb)
                         .expect("encoding");
                     let picture = check::decode(&file).expect("our own JPEG reads back");
-                    let pixels: Vec<u8> = picture.levels.iter().map(|&l| l as u8).collect();
                     let jpeg = picture.jpeg.expect("a JPEG");
                     let key = (jpeg.subsampled, jpeg.steps[0], jpeg.steps[1]);
                     let entry = shifts.entry(key).or_default();
                     for by in 0..h / SIDE {
                         for bx in 0..w / SIDE {
-                            let mut d = [0.0; 3];
+                            // The block's shift in luma, weighted as the check weighs it.
+                            let mut d = 0.0;
                             for y in by * SIDE..(by + 1) * SIDE {
                                 for x in bx * SIDE..(bx + 1) * SIDE {
                                     let p = 3 * (y * w + x) as usize;
-                                    let at = |l: &[u8]| [0, 1, 2].map(|k| f64::from(l[p + k]));
-                                    let (a, b) = (luma_chroma(at(&rgb)), luma_chroma(at(&pixels)));
-                                    for k in 0..3 {
-                                        d[k] += b[k] - a[k];
+                                    for (k, weight) in LUMA.iter().enumerate() {
+                                        let (was, is) = (rgb[p + k], picture.levels[p + k]);
+                                        d += weight * (f64::from(is) - f64::from(was));
                                     }
                                 }
                             }
-                            let d = d.map(|d| d / f64::from(SIDE * SIDE));
-                            entry.push(d[CHANNEL]);
+                            entry.push(d / f64::from(SIDE * SIDE));
                         }
                     }
                 }
