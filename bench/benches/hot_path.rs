@@ -1,5 +1,5 @@
-//! `cargo bench -p weekend-bench`: the sphere hit, BVH traversal, each material's scatter, the
-//! cover at a small size, and `dyn` against `enum` dispatch.
+//! `cargo bench -p weekend-bench --features divan`: the sphere hit, BVH traversal, each
+//! material's scatter, the cover at a small size, and `dyn` against `enum` dispatch.
 
 use ch12_cover::scene::{Layout, world};
 use ch12_cover::{Accel, render_cover, render_with};

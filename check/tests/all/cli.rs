@@ -35,8 +35,9 @@ fn a_match_a_difference_and_the_list() {
     );
     assert_eq!(stdout.lines().count(), 1);
     // The diff: three panels of 200 pixels and two gaps, over a legend.
-    let diff = image::open(dir.path().join("d.png")).unwrap();
-    assert_eq!(diff.width(), 3 * 200 + 2 * 4);
+    // Read by the check's own decoder: `image::open` would compile every codec into this test.
+    let diff = check::decode(&std::fs::read(dir.path().join("d.png")).unwrap()).unwrap();
+    assert_eq!(diff.width, 3 * 200 + 2 * 4);
 
     let bad = book_image("9", 80, 40, 100, 1, &["LEARNER_UPSIDE_DOWN"]);
     std::fs::write(dir.path().join("bad.ppm"), bad).unwrap();

@@ -52,27 +52,19 @@ const FOUND: Request = Request {
 
 #[test]
 fn renders_of_both_editions_are_found_and_match() {
-    let cases: [(Edition, u32); 20] = [
+    // A stage of each kind from each edition at their own samples (every image of both, at
+    // another size and count, is the C++ program's test in `edition_programs.rs`).
+    let cases: [(Edition, u32); 10] = [
         (Edition::V3, 1),
-        (Edition::V3, 2),
         (Edition::V3, 4),
         (Edition::V3, 9),
-        (Edition::V3, 10),
-        (Edition::V3, 12),
         (Edition::V3, 15),
-        (Edition::V3, 19),
         (Edition::V3, 20),
-        (Edition::V4, 1),
         (Edition::V4, 3),
-        (Edition::V4, 5),
         (Edition::V4, 6),
-        (Edition::V4, 8),
         (Edition::V4, 10),
-        (Edition::V4, 12),
-        (Edition::V4, 13),
         (Edition::V4, 14),
         (Edition::V4, 18),
-        (Edition::V4, 22),
     ];
     let mut failed = Vec::new();
     for (edition, image) in cases {
@@ -92,9 +84,10 @@ fn renders_of_both_editions_are_found_and_match() {
             failed.push(format!("{name}: {}", account(&o)));
         }
     }
+    // At the check's 1 % per image, two or more of ten fail by chance 0.4 % of the time.
     assert!(
-        failed.len() <= 2,
-        "{} of 20 failed:\n{}",
+        failed.len() <= 1,
+        "{} of 10 failed:\n{}",
         failed.len(),
         failed.join("\n")
     );

@@ -2,6 +2,9 @@
 //! never panics and never hangs; it gives a verdict or refuses the file in one line.
 
 use check::Request;
+use common::book::image::{Gamma, Image};
+use common::book::vec3::Color;
+use common::plumbing::format::Format;
 
 /// A small generator of our own, so the mutations are the same every run.
 struct Lcg(u64);
@@ -22,23 +25,19 @@ impl Lcg {
 fn seeds() -> Vec<Vec<u8>> {
     let mut p3 = b"P3\n# a comment\n4 2\n255\n".to_vec();
     let mut p6 = b"P6\n4 2\n255\n".to_vec();
-    let mut rgb = Vec::new();
+    let mut pixels = Vec::new();
     for i in 0..8u8 {
         let px = [i * 30, 255 - i * 30, 51];
         p3.extend_from_slice(format!("{} {} {}\n", px[0], px[1], px[2]).as_bytes());
         p6.extend_from_slice(&px);
-        rgb.extend_from_slice(&px);
+        let [r, g, b] = px.map(|l| f64::from(l) / 255.0);
+        pixels.push(Color::new(r, g, b));
     }
+    // Written as the chapters write theirs: another PNG encoder here would be compiled anew.
     let mut png = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut png);
-    image::ImageEncoder::write_image(
-        image::codecs::png::PngEncoder::new(&mut png),
-        &rgb,
-        4,
-        2,
-        image::ExtendedColorType::Rgb8,
-    )
-    .unwrap();
+    Image::from_pixels(4, 2, pixels)
+        .write(&mut png, Format::Png, Gamma::Linear)
+        .unwrap();
     vec![p3, p6, png]
 }
 

@@ -6,18 +6,30 @@
 use check::{Outcome, Picture, Request, Scene};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex, OnceLock};
 
-/// The reference program `stem` compiled with the given `-D` switches (cached per set).
+/// The reference program `stem` compiled with the given `-D` switches (cached per set). Each
+/// program is compiled once, under its own lock: a test waiting for another program's compile
+/// would leave a core idle.
 pub fn program(stem: &str, defines: &[&str]) -> PathBuf {
-    static BUILT: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+    static BUILT: Mutex<Vec<(PathBuf, Arc<OnceLock<()>>)>> = Mutex::new(Vec::new());
     let name = std::iter::once(stem.to_owned())
         .chain(defines.iter().map(|d| d.to_ascii_lowercase()))
         .collect::<Vec<_>>()
         .join("-");
     let exe = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let mut built = BUILT.lock().unwrap();
-    if !built.contains(&exe) {
+    let once = {
+        let mut built = BUILT.lock().unwrap();
+        match built.iter().find(|(p, _)| *p == exe) {
+            Some((_, once)) => Arc::clone(once),
+            None => {
+                let once = Arc::new(OnceLock::new());
+                built.push((exe.clone(), Arc::clone(&once)));
+                once
+            }
+        }
+    };
+    once.get_or_init(|| {
         let src = Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../tests/reference")
             .join(format!("{stem}.cc"));
@@ -30,8 +42,7 @@ pub fn program(stem: &str, defines: &[&str]) -> PathBuf {
             .status()
             .unwrap_or_else(|e| panic!("these tests need a C++ compiler ({cxx}): {e}"));
         assert!(status.success(), "compiling {}", src.display());
-        built.push(exe.clone());
-    }
+    });
     exe
 }
 
