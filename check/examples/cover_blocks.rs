@@ -1,0 +1,122 @@
+//! Where the 2016 cover's false alarms fall, and why: correct covers at 300 × 200 and 10 spp,
+//! checked as chapter 12's at 10 spp, each block's z-score kept over the seeds. A block whose
+//! z averages away from 0 over many pictures carries an offset that is the same for every
+//! picture: the check's own render's noise, not the picture's.
+//!
+//! `cargo run --release -p check --example cover_blocks -- SEEDS ours|cpp [FIRST]` (`ours`:
+//! `ch12-cover`; `cpp`: the 32-bit stand-in `tests/reference/book_ch07_11.cc`, compiled with the
+//! system's C++ compiler; seeds from FIRST, 5000 unless given). It prints each picture's verdict
+//! and worst block, then the root mean square of the blocks' mean z against what independent
+//! noise would give, and the blocks farthest off.
+
+use ch12_cover::Accel;
+use ch12_cover::scene::{Layout, world};
+use check::judge::block_z;
+use check::{Request, Scene};
+use common::book::image::Gamma;
+use common::plumbing::render::RenderSettings;
+use std::path::Path;
+use std::process::Command;
+
+/// The size and samples of the issue's measurement: the book's cover, a quarter of it a side.
+const SIZE: (u32, u32) = (300, 200);
+const SAMPLES: u32 = 10;
+/// The side of the blocks the offsets are kept for (the check's smaller blocks).
+const SIDE: u32 = 4;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let seeds: u64 = args.first().and_then(|s| s.parse().ok()).expect("SEEDS");
+    let cpp = match args.get(1).map(String::as_str) {
+        Some("cpp") => true,
+        Some("ours") => false,
+        _ => panic!("ours or cpp"),
+    };
+    let first: u64 = args
+        .get(2)
+        .map_or(5000, |s| s.parse().expect("FIRST: a seed"));
+    let dir = tempfile::tempdir().expect("a scratch directory");
+    let exe = dir.path().join("book_ch07_11");
+    if cpp {
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference/book_ch07_11.cc");
+        let status = Command::new("c++")
+            .args(["-O2", "-ffp-contract=off", "-DIMAGE", "-o"])
+            .arg(&exe)
+            .arg(src)
+            .status()
+            .expect("a C++ compiler");
+        assert!(status.success());
+    }
+    let cover = world(Layout::Book);
+    let (mut sums, mut squares): (Vec<[f64; 3]>, Vec<[f64; 3]>) = (Vec::new(), Vec::new());
+    let mut width_in_blocks = 0;
+    let (mut alarms, mut n) = (0, 0.0);
+    for seed in first..first + seeds {
+        let bytes = if cpp {
+            let size = [SIZE.0, SIZE.1, SAMPLES].map(|v| v.to_string());
+            Command::new(&exe)
+                .arg("12")
+                .args(size)
+                .arg(seed.to_string())
+                .output()
+                .expect("the stand-in runs")
+                .stdout
+        } else {
+            let settings = RenderSettings::new(SIZE.0, SIZE.1)
+                .jittered(SAMPLES)
+                .seed(seed);
+            let mut ppm = Vec::new();
+            let image = ch12_cover::render_with(cover.clone(), Accel::Bvh, &settings).image;
+            image.write_ppm(&mut ppm, Gamma::Two).expect("in memory");
+            ppm
+        };
+        let picture = check::decode(&bytes).expect("a PPM");
+        let request = Request {
+            scene: Some(Scene::Ch12),
+            samples: Some(SAMPLES),
+            ..Request::default()
+        };
+        let o = check::check(&picture, &request);
+        let (bw, _, z) = block_z(&picture, &o.expected, SIDE);
+        if sums.is_empty() {
+            sums = vec![[0.0; 3]; z.len()];
+            squares = sums.clone();
+        }
+        for (i, b) in z.iter().enumerate() {
+            for k in 0..3 {
+                sums[i][k] += b[k];
+                squares[i][k] += b[k] * b[k];
+            }
+        }
+        width_in_blocks = bw as usize;
+        n += 1.0;
+        alarms += u32::from(!o.matches);
+        let w = &o.book.worst;
+        println!(
+            "seed {seed}: {} | worst x {}..{} y {}..{} channel {} z {:.2}",
+            o.book.figure, w.x0, w.x1, w.y0, w.y1, w.channel, w.z
+        );
+    }
+    let mut blocks: Vec<(f64, f64, usize, usize)> = Vec::new();
+    for (i, (s, q)) in sums.iter().zip(&squares).enumerate() {
+        for k in 0..3 {
+            let mean = s[k] / n;
+            blocks.push((mean, (q[k] / n - mean * mean).max(0.0).sqrt(), i, k));
+        }
+    }
+    let rms = (blocks.iter().map(|b| b.0 * b.0).sum::<f64>() / blocks.len() as f64).sqrt();
+    println!(
+        "{alarms} of {n} called different; the blocks' mean z over the seeds: root mean square \
+         {rms:.3} (independent noise alone: {:.3})",
+        1.0 / n.sqrt()
+    );
+    blocks.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
+    for (mean, sd, i, k) in blocks.iter().take(10) {
+        let (x, y) = (i % width_in_blocks, i / width_in_blocks);
+        println!(
+            "block x {} y {} channel {k}: mean z {mean:.2}, spread {sd:.2}",
+            SIDE as usize * x,
+            SIDE as usize * y
+        );
+    }
+}
