@@ -197,11 +197,16 @@ fn check_levels(picture: &Picture, request: &Request) -> Outcome {
     explained.unwrap_or_else(|| nearest_judged(tried))
 }
 
-/// Of outcomes none of which explains the picture, the one whose full judgement came nearest:
-/// the coarse look's nearest need not be (v3's and v4's pictures of one stage are nearly alike,
-/// and a picture of v3's Image 12 one block past its limit was named as v4's Image 14).
+/// Of outcomes none of which explains the picture (the coarse look's nearest first), the one
+/// whose full judgement came nearest: the coarse look's nearest need not be (v3's and v4's
+/// pictures of one stage are nearly alike, and a picture of v3's Image 12 one block past its
+/// limit was named as v4's Image 14). Scores compare only between scenes judged alike (a χ²
+/// per block for the sampled, squared levels for the exact): those of the coarse nearest's kind.
 fn nearest_judged(mut tried: Vec<Outcome>) -> Outcome {
+    let sampled = |o: &Outcome| o.scene.book_samples().is_some();
+    let kind = tried.first().map(sampled);
     let nearest = (0..tried.len())
+        .filter(|&i| Some(sampled(&tried[i])) == kind)
         .min_by(|&a, &b| tried[a].book.score.total_cmp(&tried[b].book.score))
         .unwrap_or(0);
     tried.swap_remove(nearest)
