@@ -44,9 +44,9 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     for (m, n) in means.iter_mut().zip(&counts) {
         *m = m.map(|v| v / f64::from(*n));
     }
-    // The distance of a coarse render's moments from the picture's block means, and the part
-    // of it our own noise adds.
-    let distance = |m: &Moments, scene: Scene| -> (f64, f64) {
+    // The distance of a coarse render's moments from the picture's block means, the part of it
+    // our own noise adds, and whether the nearest reading was through a mistake.
+    let distance = |m: &Moments, scene: Scene| -> (Reading, f64) {
         let enc = Encoding {
             maxval: 255,
             ..book_encoding(scene, 255)
@@ -54,7 +54,7 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
         // The nearest of the picture as drawn and as the image-level mistakes change it, so
         // an upside-down or channel-swapped picture is still found.
         let levels: Vec<[f64; 3]> = m.mean.iter().map(|c| c.map(|v| enc.level(v))).collect();
-        let mut d = f64::MAX;
+        let (mut d, mut mistaken) = (f64::MAX, false);
         for (rows, cols) in [(false, false), (true, false), (false, true)] {
             for order in [
                 [0, 1, 2],
@@ -76,7 +76,9 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                             .sum::<f64>();
                     }
                 }
-                d = d.min(sum);
+                if sum < d {
+                    (d, mistaken) = (sum, rows || cols || order != [0, 1, 2]);
+                }
             }
         }
         // Gamma applied twice or not at all, and (in an 8-bit file) full channels wrapped.
@@ -89,6 +91,8 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
         if picture.maxval == 255 {
             changed.push(Encoding { wrap: true, ..enc });
         }
+        // The encoding the nearest reading was in, for our noise's share in the same levels.
+        let mut nearest = enc;
         for e in changed {
             let sum: f64 = m
                 .mean
@@ -96,7 +100,9 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 .zip(&means)
                 .map(|(c, l)| (0..3).map(|k| (e.level(c[k]) - l[k]).powi(2)).sum::<f64>())
                 .sum();
-            d = d.min(sum);
+            if sum < d {
+                (d, nearest, mistaken) = (sum, e, true);
+            }
         }
         // Our coarse means are noisy too: their share of the squared difference.
         let noise: f64 = m
@@ -107,19 +113,31 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 (0..3)
                     .map(|k| {
                         let sd = (v[k] / f64::from(m.samples.max(1))).sqrt();
-                        let (lo, hi) = (enc.level((c[k] - sd).max(0.0)), enc.level(c[k] + sd));
+                        let (lo, hi) = (
+                            nearest.level((c[k] - sd).max(0.0)),
+                            nearest.level(c[k] + sd),
+                        );
                         ((hi - lo) / 2.0).powi(2)
                     })
                     .sum::<f64>()
             })
             .sum();
         let blocks = 3.0 * f64::from(sw * sh);
-        (d / blocks, noise / blocks)
+        (
+            Reading {
+                distance: d / blocks,
+                mistaken,
+            },
+            noise / blocks,
+        )
     };
     // A block of a partial edge covers less than f pixels: render at the size that keeps the
     // image's aspect, which is what a block grid of w/f by h/f pixels sees.
     let scenes = among.map_or_else(Scene::every, <[Scene]>::to_vec);
-    let out: Vec<(Scene, f64, Vec<Variant>)> = scenes
+    // Each scene's nearest reading, and each way of drawing it with its distance less our
+    // own noise's share.
+    type Looked = (Scene, Reading, Vec<(Variant, f64)>);
+    let out: Vec<Looked> = scenes
         .into_iter()
         .map(|scene| {
             let settings = chapters::settings(scene, sw, sh, SAMPLES, SEED).jittered(SAMPLES);
@@ -141,15 +159,12 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                     }),
                     _ => None,
                 });
-            let mut d = f64::MAX;
-            // The ways of drawing it whose distance is mostly our own noise.
+            let mut d = Reading::FAR;
             let mut noisy = Vec::new();
             for v in std::iter::once(variant).chain(versions) {
                 let (dv, noise) = distance(&coarse(scene, v, &settings), scene);
-                d = d.min(dv);
-                if 2.0 * noise > dv {
-                    noisy.push(v);
-                }
+                d = d.nearer(dv);
+                noisy.push((v, dv.distance - noise));
             }
             // A published composite of strips (v4's gamut pictures), strip by strip.
             if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
@@ -171,27 +186,59 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                     let k = ((f64::from(x) / strip) as usize).min(strips.len() - 1);
                     *m = renders[k].mean[i];
                 }
-                d = d.min(distance(&composite, scene).0);
+                d = d.nearer(distance(&composite, scene).0);
             }
             (scene, d, noisy)
         })
         .collect();
     // A scene too far to be tried only because our few samples of it are noisy, as where each
-    // sample is black or not (v3's sticking acne), is looked at again with more.
-    let best = out.iter().map(|o| o.1).fold(f64::MAX, f64::min);
+    // sample is black or not (v3's sticking acne), is looked at again with more: one near
+    // enough once our noise's share is taken off.
+    let best = out.iter().map(|o| o.1.distance).fold(f64::MAX, f64::min);
     let more = |scene| chapters::settings(scene, sw, sh, 4 * SAMPLES, SEED).jittered(4 * SAMPLES);
-    let mut out: Vec<(Scene, f64)> = out
+    let mut out: Vec<(Scene, Reading)> = out
         .into_iter()
         .map(|(scene, d, noisy)| {
+            // (v3's Image 7 at 120x67 was 314 from a picture of it, the nearest 144: 206 again.)
             let again = noisy
                 .into_iter()
-                .filter(|_| !near_enough(d, best))
-                .map(|v| distance(&coarse(scene, v, &more(scene)), scene).0);
-            (scene, again.fold(d, f64::min))
+                .filter(|&(_, less)| !near_enough(d.distance, best) && near_enough(less, best))
+                .map(|(v, _)| distance(&coarse(scene, v, &more(scene)), scene).0);
+            (scene, again.fold(d, Reading::nearer))
         })
         .collect();
-    out.sort_by(|a, b| a.1.total_cmp(&b.1));
-    out
+    // Of two scenes as near, the one read as drawn first: a picture of v3's Image 8 is also its
+    // Image 7 with gamma, from the very same render.
+    out.sort_by(|a, b| {
+        (a.1.distance.total_cmp(&b.1.distance)).then(a.1.mistaken.cmp(&b.1.mistaken))
+    });
+    out.into_iter().map(|(s, r)| (s, r.distance)).collect()
+}
+
+/// A scene's coarse distance from the picture, and whether it was read through a mistake
+/// (flipped, channels swapped, another gamma or wrapped).
+#[derive(Clone, Copy)]
+struct Reading {
+    distance: f64,
+    mistaken: bool,
+}
+
+impl Reading {
+    const FAR: Reading = Reading {
+        distance: f64::MAX,
+        mistaken: true,
+    };
+
+    /// The nearer of the two; of two as near, the one read as drawn.
+    fn nearer(self, other: Reading) -> Reading {
+        if other.distance < self.distance
+            || (other.distance == self.distance && self.mistaken && !other.mistaken)
+        {
+            other
+        } else {
+            self
+        }
+    }
 }
 
 /// Whether a scene at distance `d` is near enough to the nearest, at `best`, to be checked.

@@ -11,7 +11,11 @@ use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
 use common::editions::stage::{Levels, Picture, Published, Rand, Stage, World, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
-pub const NAMES: [(&str, &str); 11] = [
+pub const NAMES: [(&str, &str); 12] = [
+    (
+        "in-float",
+        "v3/v4, not a mistake: matches the listing solved in single precision (float), whose acne rounds differently",
+    ),
     (
         "as-published",
         "v3/v4, not a mistake: matches the way the book's own picture was made, where that is not its listing",
@@ -314,6 +318,14 @@ fn versions(stage: &Stage, out: &mut Vec<Mistake>) {
 pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
     let (e, m) = (stage.edition, stage.methods);
     let mut own = Vec::new();
+    if !m.margin && matches!(stage.picture, Picture::Traced(_)) {
+        // Acne is rounding: a follower's program in float rounds its own way, and is right.
+        own.push(version(
+            "in-float",
+            "not a mistake: the listing solved in single precision (float), whose shadow acne differs from the double of the book's programs by its rounding",
+            with(Methods { float: true, ..m }),
+        ));
+    }
     if let Some(Published {
         note,
         methods: Some(p),
@@ -392,6 +404,7 @@ fn shown(stage: &Stage) -> (Picture, Methods, Option<u32>, Levels, (u32, u32)) {
     // With a margin no root is ever exactly t_min: the hit test's strictness is not seen.
     if m.margin {
         m.inclusive = false;
+        m.float = false;
     }
     // 50 bounces or none: the light of a longer path is below a level.
     if m.depth.is_none_or(|d| d >= 50) {

@@ -429,7 +429,9 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
             if (n < samples) != estimate.is_some_and(noisier) {
                 continue;
             }
-        } else if ours > FIRST_LOOK {
+        } else if ours > FIRST_LOOK && !variant.methods.is_some_and(|m| m.float) {
+            // (Rounding moves few pixels by little, which a first look cannot see: a version
+            // in float always gets its full look.)
             let noise = outcome.expected.clone();
             let first = |r: &mut Renders<'_>, variant| {
                 r.ours = FIRST_LOOK;

@@ -3,7 +3,7 @@
 //! independent C++ program `tests/reference/editions.cc`, at seeds no test uses.
 //!
 //! `cargo run --release -p weekend-bench --features tables --bin check-tables -- WIDTH [HARD
-//! OTHERS POWER]` renders at WIDTH (each image's edition's height for it) and the edition's
+//! OTHERS POWER [IMAGES]]` (IMAGES as `v4:7,v3:8`: only those) renders at WIDTH (each image's edition's height for it) and the edition's
 //! samples (the covers at 10). First each mistake switch on an image it changes, at POWER seeds
 //! (20 unless given), in double: told its image, as `--edition` and `--image` tell it, the check
 //! must name the mistake first. Then every image in double and in float (`-DREAL_FLOAT`, as the
@@ -27,7 +27,11 @@ const ALARM_SEEDS: u64 = 20_001;
 const POWER_SEEDS: u64 = 30_001;
 
 /// A mistake switch of the C++ program, where it is shown, and the name the check must give.
-const MISTAKES: [(&str, Edition, u32); 27] = [
+const MISTAKES: [(&str, Edition, u32); 30] = [
+    // On the acne images, whose float version (`in-float`) must not explain a mistake away.
+    ("HEMISPHERE_DIFFUSE", Edition::V3, 7),
+    ("LAMBERTIAN_DIFFUSE", Edition::V4, 7),
+    ("EARLY_GAMMA", Edition::V4, 8),
     ("ACNE", Edition::V3, 9),
     ("ACNE", Edition::V4, 9),
     ("IN_BALL_DIFFUSE", Edition::V3, 9),
@@ -58,16 +62,24 @@ const MISTAKES: [(&str, Edition, u32); 27] = [
 ];
 
 fn main() {
-    let args: Vec<u32> = std::env::args()
-        .skip(1)
-        .map(|a| a.parse().expect("WIDTH [HARD OTHERS POWER]: counts"))
-        .collect();
-    let width = *args.first().expect("WIDTH [HARD OTHERS POWER]");
-    let (hard, others, power) = (
-        args.get(1).copied().unwrap_or(200),
-        args.get(2).copied().unwrap_or(50),
-        args.get(3).copied().unwrap_or(20),
-    );
+    const USAGE: &str = "WIDTH [HARD OTHERS POWER [IMAGES]]";
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let count = |k: usize, default: u32| {
+        args.get(k).map_or(default, |a| {
+            a.parse().expect("WIDTH HARD OTHERS POWER: counts")
+        })
+    };
+    let width = count(0, 0);
+    assert!(width > 0, "{USAGE}");
+    let (hard, others, power) = (count(1, 200), count(2, 50), count(3, 20));
+    // IMAGES, as v4:7,v3:8, limits both tables to those images (a rerun after a change).
+    let only: Option<Vec<String>> = args
+        .get(4)
+        .map(|a| a.split(',').map(str::to_owned).collect());
+    let chosen = |stage: &Stage| {
+        only.as_ref()
+            .is_none_or(|o| o.contains(&format!("{}:{}", stage.edition, stage.image)))
+    };
     let dir = tempfile::tempdir().expect("a scratch directory");
 
     println!("### Power, {width} wide, double, {power} seeds each\n");
@@ -75,6 +87,9 @@ fn main() {
     println!("|---|---|---|---|---|---|");
     for (switch, edition, image) in MISTAKES {
         let stage = find(edition, image).expect("a stage of the table");
+        if !chosen(stage) {
+            continue;
+        }
         let define = format!("LEARNER_{switch}");
         let exe = program(dir.path(), &[&define]);
         let name = switch.to_ascii_lowercase().replace('_', "-");
@@ -122,7 +137,7 @@ fn main() {
     let double = program(dir.path(), &[]);
     let float = program(dir.path(), &["REAL_FLOAT"]);
     let mut totals = [(0, 0); 2];
-    for stage in all().iter().filter(|s| s.wrong.is_none()) {
+    for stage in all().iter().filter(|s| s.wrong.is_none() && chosen(s)) {
         let kind = kind(stage);
         let samples = match stage.picture {
             Picture::Traced(World::Cover(_)) => Some(10),

@@ -11,7 +11,7 @@
 //! (binomial, 42 at 1 %); a misfound image counts as a failure too.
 
 use crate::support::{account, check, first_mistake, program, two_of_three};
-use check::Scene;
+use check::{Outcome, Scene};
 use common::editions::Edition;
 use common::editions::picture::height_for;
 use common::editions::stage::{Stage, all, find};
@@ -82,6 +82,27 @@ fn at_the_editions_settings() {
 }
 
 #[test]
+#[ignore = "a minute: the acne images of a float program at the editions' own settings"]
+fn a_float_programs_acne_is_its_own_at_the_editions_settings() {
+    // At 400x225 and 100 spp the double listing calls a float program's acne wrong (five of five
+    // seeds of v4's Image 7 here): the picture matches as the listing solved in float.
+    for (edition, image) in [(Edition::V3, 7), (Edition::V4, 7)] {
+        let stage = find(edition, image).unwrap();
+        two_of_three(|k| {
+            let o = check(
+                &render(stage, 400, 100, 7 + k, &["REAL_FLOAT"]),
+                None,
+                Some(100),
+            );
+            match (o.matches, o.version.as_ref().map(|v| v.name)) {
+                (true, Some("in-float")) => Ok(()),
+                _ => Err(account(&o)),
+            }
+        });
+    }
+}
+
+#[test]
 fn the_programs_mistakes_are_named_first() {
     // The editions' own methods; the image-level slips (gamma, rows, channels) are the same
     // transforms for every edition and are named in the 2016 program's tests.
@@ -121,16 +142,47 @@ fn the_programs_mistakes_are_named_first() {
     }
 }
 
+/// `Ok` if the check found `stage` (or an image drawing the same picture) and matched it.
+fn found_and_matched(o: &Outcome, stage: &Stage) -> Result<(), String> {
+    match (o.matches, o.scene.stage()) {
+        (true, Some(s)) if s == stage || check::later::same_picture(stage).contains(&s) => Ok(()),
+        _ => Err(account(o)),
+    }
+}
+
+#[test]
+fn a_float_programs_acne_matches() {
+    // Acne is rounding: in float it rounds otherwise (the ground is lighter by half a level),
+    // and the double listing alone called this picture wrong at 20 of 50 seeds at this size
+    // (book/src/check.md), and at 400x225 at every seed tried. (v3's sticking acne, 11 of 50,
+    // takes five times as long: it is in the ignored test below.)
+    let stage = find(Edition::V4, 7).unwrap();
+    two_of_three(|k| {
+        let file = render(stage, 160, 100, 40 + k, &["REAL_FLOAT"]);
+        found_and_matched(&check(&file, None, Some(100)), stage)
+    });
+}
+
 #[test]
 fn sticking_acne_is_found_through_the_noise_of_its_coarse_look() {
     // v3's Image 8: each sample of an acned surface is black or not, so a coarse look of few
     // samples is far from the picture; it was found as v4's Image 12 before it looked again.
-    let stage = find(Edition::V3, 8).unwrap();
+    v3_found_at_32_spp(8, 160);
+}
+
+#[test]
+fn sticking_acne_is_found_where_only_our_noise_keeps_it_far() {
+    // v3's Image 7 at 120x67: its coarse look was too far to be tried (314 against the nearest
+    // 144) and not looked at again, though our noise was a third of that; it was found as Image
+    // 8 without gamma, a 16x16 block |z| 671 away.
+    v3_found_at_32_spp(7, 120);
+}
+
+/// The program's v3 `image` at `width` and 32 spp is found and matched, two seeds of three.
+fn v3_found_at_32_spp(image: u32, width: u32) {
+    let stage = find(Edition::V3, image).unwrap();
     two_of_three(|k| {
-        let o = check(&render(stage, 160, 32, 20 + k, &[]), None, Some(32));
-        match (o.matches, o.scene.stage()) {
-            (true, Some(s)) if s == stage => Ok(()),
-            _ => Err(account(&o)),
-        }
+        let file = render(stage, width, 32, 20 + k, &[]);
+        found_and_matched(&check(&file, None, Some(32)), stage)
     });
 }

@@ -75,6 +75,10 @@ pub struct Methods {
     /// (`root < t_min` rejects): without a margin a bounced ray's root of exactly 0 then sticks
     /// to its surface, darker acne than the strict `t_min < t` of 2016, v3.2.2 and v4.
     pub inclusive: bool,
+    /// Whether the spheres are solved in single precision, as a follower's program in `float`
+    /// would solve them: seen only without a margin, as more acne (a bounced ray's start is
+    /// rounded further off its sphere, so fewer of its near roots are exactly 0).
+    pub float: bool,
     /// The metal's fuzz.
     pub fuzz: Fuzz,
     /// Whether a fuzzed reflection below the surface is absorbed.
@@ -207,6 +211,7 @@ mod tests {
         bounce: Bounce::Hemisphere,
         margin: true,
         inclusive: false,
+        float: false,
         fuzz: Fuzz::UnitVector,
         absorbs: true,
         glass: Glass::Schlick,

@@ -88,8 +88,12 @@ impl StageSampler {
             Picture::Normals => Spheres::Normals(on_the_ground()),
             Picture::Traced(w @ World::Cover(_)) => Spheres::Tree(Bvh::from(spheres(w))),
             Picture::Traced(w) if !methods.margin => {
-                let inclusive = methods.inclusive;
-                let printed = |sphere| Printed { sphere, inclusive };
+                let (inclusive, float) = (methods.inclusive, methods.float);
+                let printed = |sphere| Printed {
+                    sphere,
+                    inclusive,
+                    float,
+                };
                 Spheres::Printed(spheres(w).objects.into_iter().map(printed).collect())
             }
             Picture::Traced(w) => Spheres::List(spheres(w)),

@@ -242,6 +242,7 @@ const V3: Methods = Methods {
     bounce: Bounce::Lambertian,
     margin: true,
     inclusive: true,
+    float: false,
     fuzz: Fuzz::InBall,
     absorbs: true,
     glass: Glass::Schlick,
