@@ -234,16 +234,27 @@
   const MAX_FILE = 64 * 1024 * 1024;
 
   function checker(box) {
-    const file = element("input", { type: "file", accept: ".ppm,.png,image/png,image/x-portable-pixmap" });
+    const file = element("input", { type: "file", accept: ".ppm,.png,.jpg,.jpeg,image/png,image/jpeg,image/x-portable-pixmap" });
     const drop = element("div", { class: "live-drop", tabindex: "0" }, [
-      document.createTextNode("Drop your render (PPM or PNG) here, or choose it: "), file,
+      document.createTextNode("Drop your render (PPM, PNG or JPEG) here, or choose it: "), file,
+    ]);
+    // As the command's --edition: none (the 2016 book's chapters, or any edition's picture
+    // found from the image), v3 or v4.
+    const edition = element("select", { name: "edition" }, [
+      element("option", { value: "", text: "2016, or find it" }),
+      element("option", { value: "v3", text: "v3" }),
+      element("option", { value: "v4", text: "v4" }),
     ]);
     const chapterSelect = element("select", { name: "chapter" }, [element("option", { value: "", text: "find it" })]);
-    for (let n = 1; n <= 12; n++) chapterSelect.appendChild(element("option", { value: String(n), text: String(n) }));
+    // 2016 has 12 chapters, v4 14: an edition's own numbers with an edition.
+    for (let n = 1; n <= 14; n++) chapterSelect.appendChild(element("option", { value: String(n), text: String(n) }));
+    const image = element("input", { name: "image", type: "number", min: "1", placeholder: "v3, v4", size: "6" });
     const scene = element("input", { name: "scene", placeholder: "5: single, world; 10: fov, look-at, zoom", size: "28" });
     const samples = element("input", { name: "samples", type: "number", min: "1", placeholder: "the book's" });
     const form = element("form", { class: "live-controls" }, [
+      element("label", {}, [document.createTextNode("edition "), edition]),
       element("label", {}, [document.createTextNode("chapter "), chapterSelect]),
+      element("label", {}, [document.createTextNode("image "), image]),
       element("label", {}, [document.createTextNode("scene "), scene]),
       element("label", {}, [document.createTextNode("samples "), samples]),
     ]);
@@ -261,7 +272,10 @@
       verdict.textContent = "";
       const started = performance.now();
       const tick = setInterval(() => { status.textContent = `checking ${name}… ${seconds(performance.now() - started)}`; }, 200);
-      const job = { kind: "check", name, bytes, chapter: Number(chapterSelect.value) || 0, scene: scene.value.trim(), samples: Number(samples.value) || 0 };
+      const job = {
+        kind: "check", name, bytes, chapter: Number(chapterSelect.value) || 0, scene: scene.value.trim(),
+        samples: Number(samples.value) || 0, edition: { v3: 3, v4: 4 }[edition.value] || 0, image: Number(image.value) || 0,
+      };
       running = work(job);
       const mine = running;
       mine.done.then((m) => {
@@ -305,6 +319,8 @@
     const given = query.get("file");
     if (given) {
       if (query.get("chapter")) chapterSelect.value = query.get("chapter");
+      if (query.get("edition")) edition.value = query.get("edition");
+      if (query.get("image")) image.value = query.get("image");
       fetch(given).then((r) => {
         if (!r.ok) throw new Error(`${given}: ${r.status}`);
         return r.arrayBuffer();

@@ -7,6 +7,7 @@
 //! ([`judge`]), and where it differs, every known mistake ([`mistake`]) is rendered or made by a
 //! transform and ranked by how well it explains the picture ([`run`]).
 
+pub mod asked;
 pub mod chapters;
 pub mod composite;
 pub mod compressed;
@@ -24,6 +25,7 @@ pub mod report;
 pub mod run;
 pub mod scene;
 
+pub use asked::Asked;
 pub use decode::{Picture, decode};
 pub use run::{Outcome, Request};
 pub use scene::Scene;

@@ -4,11 +4,9 @@
 //! [--chapter N | --image N]] [--samples N] [--diff diff.png]`. The first line of stdout is the verdict; exit status 0 for a match, 1
 //! for a difference, 2 for bad input (one line on stderr).
 
-use check::scene::Scene;
-use check::{Request, decode, report};
+use check::{Asked, Request, decode, report};
 use clap::Parser;
 use common::editions::Edition;
-use common::editions::stage;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -81,34 +79,13 @@ fn fail(message: &str) -> ExitCode {
 
 fn run(args: &Args) -> Result<bool, String> {
     let file = args.file.as_ref().ok_or("no image given")?;
-    let (scene, among) = match (args.edition, args.chapter, args.image) {
-        (None, Some(n), _) if n > 12 => {
-            return Err(format!(
-                "--chapter {n}: the 2016 book's chapters are 1 to 12 (an edition's own: --edition)"
-            ));
-        }
-        (None, Some(n), _) => (Some(Scene::of_chapter(n, args.scene.as_deref())?), None),
-        (None, None, _) => (None, None),
-        (Some(e), _, Some(n)) => match stage::find(e, n) {
-            Some(s) => (Some(Scene::of_stage(s)), None),
-            None => return Err(format!("--image {n}: {}", images_of(e))),
-        },
-        (Some(e), chapter, None) => {
-            let of: Vec<Scene> = stage::all()
-                .iter()
-                .filter(|s| s.edition == e && chapter.is_none_or(|c| s.chapter_number() == c))
-                .map(Scene::of_stage)
-                .collect();
-            if of.is_empty() {
-                let c = chapter.unwrap_or(0);
-                return Err(format!(
-                    "--chapter {c}: {e} has no image in chapter {c}; {}",
-                    images_of(e)
-                ));
-            }
-            (None, Some(of))
-        }
-    };
+    let (scene, among) = Asked {
+        edition: args.edition,
+        chapter: args.chapter,
+        scene: args.scene.as_deref(),
+        image: args.image,
+    }
+    .scenes()?;
     let png = |d: &PathBuf| {
         d.extension()
             .and_then(|e| e.to_str())
@@ -147,14 +124,4 @@ fn run(args: &Args) -> Result<bool, String> {
         }
         _ => Ok(outcome.right()),
     }
-}
-
-/// "v4's images are 1 (chapter 2), 2 (chapter 4), …": what `--image` and `--chapter` accept.
-fn images_of(e: Edition) -> String {
-    let list: Vec<String> = stage::all()
-        .iter()
-        .filter(|s| s.edition == e)
-        .map(|s| format!("{} (chapter {})", s.image, s.chapter_number()))
-        .collect();
-    format!("{e}'s images are {}", list.join(", "))
 }

@@ -11,7 +11,9 @@
 use crate::json::{object, string, strings};
 use crate::live::{Live, MAX_SAMPLES, MAX_SIDE, MAX_WORK, name};
 use crate::{chapter, fnv, judge};
+use check::Asked;
 use check::scene::Scene;
+use common::editions::Edition;
 use common::museum::bug::Bug;
 use common::plumbing::passes::Watch;
 use std::cell::RefCell;
@@ -194,23 +196,35 @@ pub extern "C" fn render() -> u32 {
 }
 
 /// Checks the file in the input: its first `name_len` bytes are its name, the next
-/// `scene_len` the scene asked for (if any), the rest the file; `chapter` and `samples` are 0
-/// when not given. Returns the command's exit status, with `{"status", "lines", "mistakes",
-/// "width", "height"}` and the difference picture's RGBA.
+/// `scene_len` the scene asked for (if any), the rest the file; `chapter`, `samples`, `edition`
+/// (3 or 4) and `image` are 0 when not given. Returns the command's exit status, with
+/// `{"status", "lines", "mistakes", "width", "height"}` and the difference picture's RGBA.
 #[unsafe(no_mangle)]
-pub extern "C" fn check(name_len: usize, scene_len: usize, chapter: u32, samples: u32) -> u32 {
+pub extern "C" fn check(
+    name_len: usize,
+    scene_len: usize,
+    chapter: u32,
+    samples: u32,
+    edition: u32,
+    image: u32,
+) -> u32 {
+    let given = |n: u32| (n > 0).then_some(n);
     let judged = INPUT.with_borrow(|b| {
         let (name, rest) = b.split_at(name_len.min(b.len()));
         let (scene, file) = rest.split_at(scene_len.min(rest.len()));
         let name = String::from_utf8_lossy(name);
         let scene = String::from_utf8_lossy(scene);
-        judge::judge(
-            &name,
-            file,
-            (chapter > 0).then_some(chapter),
-            (!scene.is_empty()).then_some(&*scene),
-            (samples > 0).then_some(samples),
-        )
+        let asked = Asked {
+            edition: match edition {
+                3 => Some(Edition::V3),
+                4 => Some(Edition::V4),
+                _ => None,
+            },
+            chapter: given(chapter),
+            scene: (!scene.is_empty()).then_some(&*scene),
+            image: given(image),
+        };
+        judge::judge(&name, file, asked, given(samples))
     });
     let (w, h) = judged.diff.as_ref().map_or((0, 0), |d| (d.0, d.1));
     let json = object(&[

@@ -1,8 +1,7 @@
 //! Beyond the book: the check of a file dropped on the page, the `check` command's own steps
 //! (decode, judge, explain, draw the difference), with its words and its exit status.
 
-use check::scene::Scene;
-use check::{Request, decode, diff, report};
+use check::{Asked, Request, decode, diff, report};
 
 /// What the check page shows: the command's stdout (or its one line on stderr), its status, the
 /// mistakes best first, and the difference picture.
@@ -18,23 +17,18 @@ pub struct Judged {
     pub diff: Option<(u32, u32, Vec<u8>)>,
 }
 
-/// Checks the file `name` holding `bytes`, against `chapter` (and its `scene`) if given, at
-/// `samples` per pixel if given, as `check NAME [--chapter N] [--scene S] [--samples N]` does.
+/// Checks the file `name` holding `bytes`, against what the reader `asked` (chapter, scene,
+/// edition, image), at `samples` per pixel if given, as `check NAME [--chapter N] [--scene S]
+/// [--edition E [--image N]] [--samples N]` does.
 #[must_use]
-pub fn judge(
-    name: &str,
-    bytes: &[u8],
-    chapter: Option<u32>,
-    scene: Option<&str>,
-    samples: Option<u32>,
-) -> Judged {
+pub fn judge(name: &str, bytes: &[u8], asked: Asked<'_>, samples: Option<u32>) -> Judged {
     let bad = |message: String| Judged {
         status: 2,
         lines: vec![format!("check: {message}")],
         mistakes: Vec::new(),
         diff: None,
     };
-    let scene = match chapter.map(|n| Scene::of_chapter(n, scene)).transpose() {
+    let (scene, among) = match asked.scenes() {
         Ok(s) => s,
         Err(e) => return bad(e),
     };
@@ -44,7 +38,7 @@ pub fn judge(
     };
     let request = Request {
         scene,
-        among: None,
+        among,
         samples,
         progress: false,
     };
@@ -66,16 +60,34 @@ pub fn judge(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use common::editions::Edition;
+
+    fn chapter(n: u32) -> Asked<'static> {
+        Asked {
+            chapter: Some(n),
+            ..Asked::default()
+        }
+    }
 
     #[test]
     fn bad_input_is_one_line_and_status_two() {
-        let j = judge("x.ppm", b"P3\n2 2\n255\n1 2", Some(1), None, None);
+        let j = judge("x.ppm", b"P3\n2 2\n255\n1 2", chapter(1), None);
         assert_eq!(j.status, 2);
         assert_eq!(j.lines.len(), 1);
         assert!(j.lines[0].starts_with("check: x.ppm: "), "{:?}", j.lines);
+        // In the command's words, as the page shows its flags' choices.
         assert_eq!(
-            judge("x.ppm", b"", Some(13), None, None).lines[0],
-            "check: no chapter 13: the book's chapters are 1 to 12"
+            judge("x.ppm", b"", chapter(13), None).lines[0],
+            "check: --chapter 13: the 2016 book's chapters are 1 to 12 (an edition's own: --edition)"
+        );
+        let v4 = Asked {
+            edition: Some(Edition::V4),
+            image: Some(99),
+            ..Asked::default()
+        };
+        assert!(
+            judge("x.ppm", b"", v4, None).lines[0]
+                .starts_with("check: --image 99: v4's images are")
         );
     }
 
@@ -89,7 +101,7 @@ mod tests {
             f.extend_from_slice(rgb);
             f
         };
-        let right = judge("ok.ppm", &ppm(&rgb), Some(4), None, None);
+        let right = judge("ok.ppm", &ppm(&rgb), chapter(4), None);
         assert_eq!(
             (right.status, right.mistakes.len()),
             (0, 0),
@@ -99,7 +111,7 @@ mod tests {
         assert!(right.lines[0].starts_with("ok.ppm: matches ch04-sphere"));
         // The sphere is symmetric left to right, not top to bottom.
         let flipped: Vec<u8> = rgb.chunks(40 * 3).rev().flatten().copied().collect();
-        let wrong = judge("f.ppm", &ppm(&flipped), Some(4), None, None);
+        let wrong = judge("f.ppm", &ppm(&flipped), chapter(4), None);
         assert_eq!(wrong.status, 1, "{:?}", wrong.lines);
         let first = wrong.mistakes.first().map(String::as_str);
         assert_eq!(first, Some("upside-down"), "{:?}", wrong.lines);

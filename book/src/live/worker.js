@@ -62,7 +62,7 @@ onmessage = async (event) => {
       all.set(scene, name.length);
       all.set(file, name.length + scene.length);
       put(all);
-      status = wasm.check(name.length, scene.length, job.chapter || 0, job.samples || 0);
+      status = wasm.check(name.length, scene.length, job.chapter || 0, job.samples || 0, job.edition || 0, job.image || 0);
     } else {
       throw new Error(`no such job: ${job.kind}`);
     }

@@ -177,33 +177,39 @@ fn every_chapter_page_renders_its_binarys_picture() {
     });
 }
 
-/// One picture for the check page: its file name, how the C++ program makes it, and the
-/// chapter the page is told (if any).
+/// One picture for the check page: its file name, how a C++ program makes it, and what the
+/// page is told (as the command's flags: `("chapter", "7")` is `--chapter 7`).
 struct Fixture {
     name: &'static str,
-    scene: &'static str,
+    made: Made,
     size: (u32, u32, u32, u64),
     defines: &'static [&'static str],
-    chapter: Option<u32>,
+    told: &'static [(&'static str, &'static str)],
     /// The mistake the check must name first, or None for a picture that matches.
     mistake: Option<&'static str>,
+}
+
+/// Which program draws a fixture.
+enum Made {
+    /// The 2016 book's, of a scene (`7`, `10-zoom`).
+    Book(&'static str),
+    /// The editions', of an edition's (`v4`) numbered image.
+    Edition(&'static str, u32),
 }
 
 /// The check page against the check command on the same file.
 fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
     let dirs = (site.dir.as_path(), &*site.dir.join("fixtures"));
-    fixtures::book_image(
-        dirs,
-        fixture.name,
-        fixture.scene,
-        fixture.size,
-        fixture.defines,
-    );
-    let mut path = format!("/check.html?file=/fixtures/{}&report=1", fixture.name);
+    let (name, size, defines) = (fixture.name, fixture.size, fixture.defines);
+    match fixture.made {
+        Made::Book(scene) => fixtures::book_image(dirs, name, scene, size, defines),
+        Made::Edition(e, image) => fixtures::edition_image(dirs, name, (e, image), size, defines),
+    };
+    let mut path = format!("/check.html?file=/fixtures/{name}&report=1");
     let mut args = Vec::new();
-    if let Some(chapter) = fixture.chapter {
-        path.push_str(&format!("&chapter={chapter}"));
-        args = vec!["--chapter".to_owned(), chapter.to_string()];
+    for (flag, value) in fixture.told {
+        path.push_str(&format!("&{flag}={value}"));
+        args.extend([format!("--{flag}"), (*value).to_owned()]);
     }
     let report = site.report(&path, "check", n)?;
     let verdict = string(&report, "verdict")?;
@@ -252,12 +258,14 @@ fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
     Ok(())
 }
 
-/// A fixture's name and the chapter the page is told, for the timing lines.
+/// A fixture's name and what the page is told, for the timing lines.
 fn fixture_label(fixture: &Fixture) -> String {
-    match fixture.chapter {
-        Some(n) => format!("{} chapter={n}", fixture.name),
-        None => fixture.name.to_owned(),
-    }
+    let told: Vec<String> = fixture
+        .told
+        .iter()
+        .map(|(f, v)| format!(" {f}={v}"))
+        .collect();
+    format!("{}{}", fixture.name, told.concat())
 }
 
 #[test]
@@ -267,37 +275,60 @@ fn the_check_page_says_what_the_check_command_says() {
     let site = Site::start("check");
     native::exe("check");
     // The book's own picture and three mistakes; two of them with the chapter left for the
-    // check to find, as a reader who does not say which chapter they rendered.
-    let fixture = |name, scene, defines, chapter, mistake| Fixture {
+    // check to find, as a reader who does not say which chapter they rendered. Then v4's: a
+    // mistake told its edition and image, and a picture told only its edition and chapter.
+    let fixture = |name, scene, defines, told, mistake| Fixture {
         name,
-        scene,
+        made: Made::Book(scene),
         size: (100, 50, 100, 11),
         defines,
-        chapter,
+        told,
+        mistake,
+    };
+    let v4 = |name, image, defines, told, mistake| Fixture {
+        name,
+        made: Made::Edition("v4", image),
+        size: (96, 54, 100, 11),
+        defines,
+        told,
         mistake,
     };
     let fixtures = [
-        fixture("book-ch07.ppm", "7", &[], Some(7), None),
+        fixture("book-ch07.ppm", "7", &[], &[("chapter", "7")], None),
         fixture(
             "acne-ch07.ppm",
             "7",
             &["LEARNER_ACNE"],
-            Some(7),
+            &[("chapter", "7")],
             Some("acne"),
         ),
         fixture(
             "no-gamma-ch07.ppm",
             "7",
             &["LEARNER_NO_GAMMA"],
-            None,
+            &[],
             Some("no-gamma"),
         ),
         fixture(
             "upside-down-ch09.ppm",
             "9",
             &["LEARNER_UPSIDE_DOWN"],
-            None,
+            &[],
             Some("upside-down"),
+        ),
+        v4(
+            "acne-v4-9.ppm",
+            9,
+            &["LEARNER_ACNE"],
+            &[("edition", "v4"), ("image", "9")],
+            Some("acne"),
+        ),
+        v4(
+            "v4-18.ppm",
+            18,
+            &[],
+            &[("edition", "v4"), ("chapter", "11")],
+            None,
         ),
     ];
     each(&fixtures, fixture_label, |f, n| check_page(&site, f, n));
