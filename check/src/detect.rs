@@ -160,11 +160,11 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                     _ => None,
                 });
             let mut d = Reading::FAR;
-            let mut noisy = Vec::new();
+            let mut ways = Vec::new();
             for v in std::iter::once(variant).chain(versions) {
                 let (dv, noise) = distance(&coarse(scene, v, &settings), scene);
                 d = d.nearer(dv);
-                noisy.push((v, dv.distance - noise));
+                ways.push((v, dv.distance - noise));
             }
             // A published composite of strips (v4's gamut pictures), strip by strip.
             if let Some(strips) = scene.stage().and_then(|s| s.published?.strips) {
@@ -188,7 +188,7 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
                 }
                 d = d.nearer(distance(&composite, scene).0);
             }
-            (scene, d, noisy)
+            (scene, d, ways)
         })
         .collect();
     // A scene too far to be tried only because our few samples of it are noisy, as where each
@@ -198,9 +198,9 @@ pub fn nearest(picture: &Picture, among: Option<&[Scene]>) -> Vec<(Scene, f64)> 
     let more = |scene| chapters::settings(scene, sw, sh, 4 * SAMPLES, SEED).jittered(4 * SAMPLES);
     let mut out: Vec<(Scene, Reading)> = out
         .into_iter()
-        .map(|(scene, d, noisy)| {
+        .map(|(scene, d, ways)| {
             // (v3's Image 7 at 120x67 was 314 from a picture of it, the nearest 144: 206 again.)
-            let again = noisy
+            let again = ways
                 .into_iter()
                 .filter(|&(_, less)| !near_enough(d.distance, best) && near_enough(less, best))
                 .map(|(v, _)| distance(&coarse(scene, v, &more(scene)), scene).0);
