@@ -610,6 +610,20 @@ impl Begun<'_> {
                     r.judgement = rank(&mut renders, &r.mistake);
                 }
             }
+            // The nearest, if it did not explain the picture at the second look's count, once
+            // more at the book's: with fewer of our samples our own noise can put a block past
+            // its limit (v3's Image 7 with hemisphere bounces, each sample black or not, was left
+            // unexplained at 4 seeds of 20).
+            let none = !first.iter().any(|r| r.judgement.pass);
+            let nearest = first
+                .iter_mut()
+                .min_by(|a, b| a.judgement.score.total_cmp(&b.judgement.score));
+            if let (true, true, Some(r)) = (none, full > renders.ours, nearest)
+                && r.judgement.score < counted
+            {
+                renders.ours = full;
+                r.judgement = rank(&mut renders, &r.mistake);
+            }
             ranked.extend(first);
         }
         renders.bar.finish_and_clear();
