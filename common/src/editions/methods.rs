@@ -76,8 +76,8 @@ pub struct Methods {
     /// to its surface, darker acne than the strict `t_min < t` of 2016, v3.2.2 and v4.
     pub inclusive: bool,
     /// Whether the spheres are solved in single precision, as a follower's program in `float`
-    /// would solve them: seen only without a margin, as more acne (a bounced ray's start is
-    /// rounded further off its sphere, so fewer of its near roots are exactly 0).
+    /// would solve them: seen only without a margin, as acne of its own rounding (lighter than
+    /// the double listing's on v4's ground: fewer bounced rays hit it again).
     pub float: bool,
     /// The metal's fuzz.
     pub fuzz: Fuzz,
