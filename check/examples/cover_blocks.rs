@@ -3,11 +3,14 @@
 //! z averages away from 0 over many pictures carries an offset that is the same for every
 //! picture: the check's own render's noise, not the picture's.
 //!
-//! `cargo run --release -p check --example cover_blocks -- SEEDS ours|cpp [FIRST]` (`ours`:
-//! `ch12-cover`; `cpp`: the 32-bit stand-in `tests/reference/book_ch07_11.cc`, compiled with the
-//! system's C++ compiler; seeds from FIRST, 5000 unless given). It prints each picture's verdict
-//! and worst block, then the root mean square of the blocks' mean z against what independent
-//! noise would give, and the blocks farthest off.
+//! `cargo run --release -p check --example cover_blocks -- SEEDS ours|cpp|author=DIR [FIRST]`
+//! (`ours`: `ch12-cover`; `cpp`: the 32-bit stand-in `tests/reference/book_ch07_11.cc`, compiled
+//! with the system's C++ compiler; `author=DIR`: the author's own 2016 program, DIR a checkout of
+//! `petershirley/raytracinginoneweekend` at aa4e58f, its `main.cc` built with g++ -O3
+//! -march=native after three edits: 300 × 200, and its noise seeded with `srand48(seed)` after
+//! the layout, which stays the book's; seeds from FIRST, 5000 unless given). It prints each
+//! picture's verdict and worst block, then the root mean square of the blocks' mean z against
+//! what independent noise would give, and the blocks farthest off.
 
 use ch12_cover::Accel;
 use ch12_cover::scene::{Layout, world};
@@ -27,17 +30,22 @@ const SIDE: u32 = 4;
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let seeds: u64 = args.first().and_then(|s| s.parse().ok()).expect("SEEDS");
-    let cpp = match args.get(1).map(String::as_str) {
-        Some("cpp") => true,
-        Some("ours") => false,
-        _ => panic!("ours or cpp"),
+    let program = match args.get(1).map(String::as_str) {
+        Some("cpp") => Program::StandIn,
+        Some("ours") => Program::Ours,
+        Some(a) if a.starts_with("author=") => Program::Author,
+        _ => panic!("ours, cpp or author=DIR"),
     };
+    let cpp = program != Program::Ours;
     let first: u64 = args
         .get(2)
         .map_or(5000, |s| s.parse().expect("FIRST: a seed"));
     let dir = tempfile::tempdir().expect("a scratch directory");
     let exe = dir.path().join("book_ch07_11");
-    if cpp {
+    if program == Program::Author {
+        let checkout = args[1].trim_start_matches("author=");
+        build_author(Path::new(checkout), dir.path(), &exe);
+    } else if cpp {
         let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference/book_ch07_11.cc");
         let status = Command::new("c++")
             .args(["-O2", "-ffp-contract=off", "-DIMAGE", "-o"])
@@ -54,12 +62,13 @@ fn main() {
     for seed in first..first + seeds {
         let bytes = if cpp {
             let size = [SIZE.0, SIZE.1, SAMPLES].map(|v| v.to_string());
-            Command::new(&exe)
-                .arg("12")
-                .args(size)
-                .arg(seed.to_string())
+            let mut run = Command::new(&exe);
+            if program == Program::StandIn {
+                run.arg("12").args(size);
+            }
+            run.arg(seed.to_string())
                 .output()
-                .expect("the stand-in runs")
+                .expect("the C++ program runs")
                 .stdout
         } else {
             let settings = RenderSettings::new(SIZE.0, SIZE.1)
@@ -119,4 +128,48 @@ fn main() {
             SIDE as usize * y
         );
     }
+}
+
+/// Which program draws the correct covers.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Program {
+    Ours,
+    StandIn,
+    Author,
+}
+
+/// Builds the author's 2016 program from `checkout` into `exe`: its files copied to `scratch`,
+/// `main.cc` at 300 × 200 and 10 spp, and `srand48(seed)` (the first argument) after
+/// `random_scene()`, so the layout is the book's and only the noise differs by seed.
+fn build_author(checkout: &Path, scratch: &Path, exe: &Path) {
+    for entry in std::fs::read_dir(checkout).expect("the author's checkout") {
+        let path = entry.expect("a file of the checkout").path();
+        if path.extension().is_some_and(|e| e == "h" || e == "cc") {
+            std::fs::copy(&path, scratch.join(path.file_name().expect("a name")))
+                .expect("a copy of the author's file");
+        }
+    }
+    let main = scratch.join("main.cc");
+    let mut text = std::fs::read_to_string(&main).expect("the author's main.cc");
+    for (from, to) in [
+        ("int main() {", "int main(int argc, char** argv) {"),
+        ("int nx = 1200;", "int nx = 300;"),
+        ("int ny = 800;", "int ny = 200;"),
+        ("int ns = 10;", "int ns = 10;"),
+        (
+            "world = random_scene();",
+            "world = random_scene();\n    if (argc > 1) srand48(atol(argv[1]));",
+        ),
+    ] {
+        assert!(text.contains(from), "main.cc is not aa4e58f's: no `{from}`");
+        text = text.replacen(from, to, 1);
+    }
+    std::fs::write(&main, text).expect("the edited main.cc");
+    let status = Command::new("g++")
+        .args(["-O3", "-march=native", "-o"])
+        .arg(exe)
+        .arg(&main)
+        .status()
+        .expect("g++");
+    assert!(status.success(), "the author's program builds");
 }

@@ -13,9 +13,9 @@ use common::book::background::background;
 use common::book::camera::{Camera, Lens};
 use common::book::hittable::{HitRecord, Hittable, HittableList};
 use common::book::material::{Material, Scatter};
-use common::book::random::{PixelRng, random_on_hemisphere};
+use common::book::random::{PixelRng, pixel_rng, random_on_hemisphere};
 use common::book::ray::Ray;
-use common::book::sampling::Sampler;
+use common::book::sampling::{Sampler, Sampling};
 use common::book::sphere::Sphere;
 use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
@@ -229,6 +229,53 @@ pub fn moments_grouped(
             }
         }),
     }
+}
+
+/// The levels a learner's program writes at each of `pixels` ((i, j), j from the bottom, of
+/// an image of `settings`' size), drawn afresh `groups` times a pixel: each from a group of
+/// `grouping.samples` samples, as a learner's pixel is made, from the stream of `settings`' seed.
+/// Per pixel and channel, the `groups` levels in the order drawn.
+#[must_use]
+pub fn pixel_levels(
+    scene: Scene,
+    variant: Variant,
+    settings: &RenderSettings,
+    pixels: &[(u32, u32)],
+    grouping: Grouping<'_>,
+    groups: u32,
+) -> Vec<[Vec<f64>; 3]> {
+    use rayon::prelude::*;
+    let n = grouping.samples.max(1);
+    let sampling = Sampling::Jittered {
+        samples: n * groups,
+    };
+    let sample = sampler(scene, variant, settings);
+    let (w, h) = (f64::from(settings.width), f64::from(settings.height));
+    pixels
+        .par_iter()
+        .map(|&(i, j)| {
+            let index = u64::from(j) * u64::from(settings.width) + u64::from(i);
+            let mut s = Sampler::new(pixel_rng(settings.stream(), index));
+            let mut levels: [Vec<f64>; 3] = Default::default();
+            let mut sum = [0.0; 3];
+            for k in 0..n * groups {
+                let (du, dv) = sampling.offset(k, &mut s.rng);
+                let c = sample.color((f64::from(i) + du) / w, (f64::from(j) + dv) / h, &mut s);
+                // A non-finite sample counts as black, as in the grouped render.
+                let c = if c.is_finite() { c } else { Color::default() };
+                for (total, x) in sum.iter_mut().zip([c.x, c.y, c.z]) {
+                    *total += x;
+                }
+                if (k + 1) % n == 0 {
+                    for (l, total) in levels.iter_mut().zip(&mut sum) {
+                        l.push((grouping.level)(*total / f64::from(n)));
+                        *total = 0.0;
+                    }
+                }
+            }
+            levels
+        })
+        .collect()
 }
 
 /// Each pixel's variance, made robust against what `samples` samples may not have seen.

@@ -3,7 +3,8 @@
 //! Noisy pictures (chapter 6 on) are tested three ways, each at a small chance of a false alarm:
 //! every noiseless pixel's z-score (the sky, flat colours), every block's (the sum of its pixels' differences over its standard
 //! deviation, at two block sizes), and the χ² of all small blocks together, which finds a bias
-//! too small for any one block (the exact Lambertian against the book's in-ball diffuse). The
+//! too small for any one block (the exact Lambertian against the book's in-ball diffuse); a
+//! block past its limit can be judged again by a closer look at its tail (see `close`). The
 //! unsampled chapters 1 to 5 are compared exactly, allowing the one-level differences rounding
 //! makes, and a pixel on an edge that rounding put on the other side.
 
@@ -128,9 +129,78 @@ fn blocks(picture: &Picture, e: &Expected, side: u32) -> Blocks {
     (bw, bh, z, counted)
 }
 
+/// A block past its limit in one channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flagged {
+    /// The block's side in pixels (one of [`BLOCKS`]).
+    pub side: u32,
+    /// The block's index, row-major among blocks of its side.
+    pub block: usize,
+    /// The channel.
+    pub channel: usize,
+    /// Where it is.
+    pub place: Place,
+}
+
+/// Every block of either size past its limit, in any channel.
+#[must_use]
+pub fn flagged(picture: &Picture, e: &Expected) -> Vec<Flagged> {
+    let (w, h) = (picture.width, picture.height);
+    let mut out = Vec::new();
+    for side in BLOCKS {
+        let (bw, _, z, _) = blocks(picture, e, side);
+        let limit = sidak(3 * z.len(), ALPHA);
+        for (b, zs) in z.iter().enumerate() {
+            for (k, &zk) in zs.iter().enumerate() {
+                if zk.abs() >= limit {
+                    out.push(Flagged {
+                        side,
+                        block: b,
+                        channel: k,
+                        place: block_place(b, bw, side, (w, h), k, zk),
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Block `b` of a row of `bw` blocks of `side` in an image of `size`, channel `k` at `z`.
+fn block_place(b: usize, bw: u32, side: u32, (w, h): (u32, u32), k: usize, z: f64) -> Place {
+    let (bx, by) = (b as u32 % bw, b as u32 / bw);
+    Place {
+        x0: bx * side,
+        y0: by * side,
+        x1: ((bx + 1) * side).min(w),
+        y1: ((by + 1) * side).min(h),
+        channel: k,
+        z,
+    }
+}
+
+/// The z-score `given` for block `at` (side, block, channel), or `z`.
+fn given_or(given: &[(u32, usize, usize, f64)], at: (u32, usize, usize), z: f64) -> f64 {
+    given
+        .iter()
+        .find(|g| (g.0, g.1, g.2) == at)
+        .map_or(z, |g| g.3)
+}
+
 /// Judges a sampled picture against the distribution expected of it.
 #[must_use]
 pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
+    judge_noisy_with(picture, e, &[])
+}
+
+/// As [`judge_noisy`], with the z-scores of some blocks given instead (a closer look's): each
+/// `(side, block, channel, z)`. The χ² of all blocks keeps the normal model's.
+#[must_use]
+pub fn judge_noisy_with(
+    picture: &Picture,
+    e: &Expected,
+    given: &[(u32, usize, usize, f64)],
+) -> Judgement {
     let (w, h) = (picture.width, picture.height);
     let mut worst = Place {
         x0: 0,
@@ -193,17 +263,10 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
                     chi2 += zk * zk;
                     dof += 1;
                 }
+                let zk = given_or(given, (side, b, k), zk);
                 if zk.abs() / limit > worst_ratio {
                     worst_ratio = zk.abs() / limit;
-                    let (bx, by) = (b as u32 % bw, b as u32 / bw);
-                    worst = Place {
-                        x0: bx * side,
-                        y0: by * side,
-                        x1: ((bx + 1) * side).min(w),
-                        y1: ((by + 1) * side).min(h),
-                        channel: k,
-                        z: zk,
-                    };
+                    worst = block_place(b, bw, side, (w, h), k, zk);
                 }
                 if zk.abs() / limit > block_max / block_limit {
                     block_max = zk.abs();
@@ -211,7 +274,12 @@ pub fn judge_noisy(picture: &Picture, e: &Expected) -> Judgement {
                 }
             }
         }
-        let max = z.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        let max = z
+            .iter()
+            .enumerate()
+            .flat_map(|(b, zs)| zs.iter().enumerate().map(move |(k, &v)| (b, k, v)))
+            .map(|(b, k, v)| given_or(given, (side, b, k), v))
+            .fold(0.0f64, |m, v| m.max(v.abs()));
         if max >= limit {
             failed.push((
                 max / limit,

@@ -9,6 +9,7 @@
 
 pub mod asked;
 pub mod chapters;
+pub mod close;
 pub mod composite;
 pub mod compressed;
 pub mod decode;

@@ -18,6 +18,8 @@ use std::sync::Arc;
 /// The seed of the check's own renders: apart from the chapters' default 0, so a learner who
 /// renders with our chapters is not compared with the very same noise.
 pub const SEED: u64 = 0x00c0_ffee;
+/// The seed of a closer look's draws (see `close`): apart from [`SEED`], so they are fresh.
+pub const CLOSER_SEED: u64 = 0x00c0_ffef;
 /// The fewest samples per pixel the check renders its expected pictures with.
 pub const FEWEST_SAMPLES: u32 = 64;
 /// The most: beyond this our noise is a small part of the comparison's.
@@ -239,6 +241,35 @@ fn judge(picture: &Picture, scene: Scene, e: &Expected) -> Judgement {
     }
 }
 
+/// As [`judge`], with a noisy picture's blocks past their limits looked at closer (see
+/// `close`): for the book's picture and its versions, drawn with `variant` at `samples`.
+fn judge_closely(
+    picture: &Picture,
+    scene: Scene,
+    variant: Variant,
+    e: &Expected,
+    samples: u32,
+    encoding: Encoding,
+) -> Judgement {
+    if picture.jpeg.is_some() || scene.book_samples().is_none() {
+        return judge(picture, scene, e);
+    }
+    crate::close::judge_closer(picture, e, samples, |pixels, groups| {
+        let s = chapters::settings(scene, picture.width, picture.height, 1, CLOSER_SEED);
+        let level = |c: f64| encoding.level(c);
+        let grouping = chapters::Grouping {
+            samples,
+            level: &level,
+        };
+        // The draws count rows from the bottom, as the book does.
+        let at: Vec<(u32, u32)> = pixels
+            .iter()
+            .map(|&(x, y)| (x, picture.height - 1 - y))
+            .collect();
+        chapters::pixel_levels(scene, variant, &s, &at, grouping, groups)
+    })
+}
+
 /// The expected picture under `change`, from the book's render or the change's own.
 fn expected_under(
     renders: &mut Renders<'_>,
@@ -371,7 +402,14 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
         bar: progress(request, distinct_renders as u64),
     };
     let book_expected = expected_measured(renders.get(Variant::default()), encoding, samples);
-    let book = judge(picture, scene, &book_expected);
+    let book = judge_closely(
+        picture,
+        scene,
+        Variant::default(),
+        &book_expected,
+        samples,
+        encoding,
+    );
     // Compression takes the noise out: a JPEG's samples are the listing's or the ones stated.
     let estimate = stated
         .filter(|_| picture.jpeg.is_none())
@@ -445,7 +483,7 @@ pub fn begin<'a>(picture: &'a Picture, scene: Scene, request: &Request) -> Begun
             }
         }
         let e = expected_measured(renders.get_at(variant, ours_for(n), n), encoding, n);
-        let j = judge(picture, scene, &e);
+        let j = judge_closely(picture, scene, variant, &e, n, encoding);
         if j.pass {
             outcome.matches = true;
             outcome.samples = Some(n);
