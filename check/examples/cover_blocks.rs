@@ -10,7 +10,10 @@
 //! -march=native after three edits: 300 × 200, and its noise seeded with `srand48(seed)` after
 //! the layout, which stays the book's; seeds from FIRST, 5000 unless given). It prints each
 //! picture's verdict and worst block, then the root mean square of the blocks' mean z against
-//! what independent noise would give, and the blocks farthest off.
+//! what independent noise would give, and the blocks farthest off. With a fourth argument N,
+//! it then counts, over every noisy 4 × 4 block-channel of the first N pictures, how many lie
+//! beyond ±3, 4, 4.5 and 5 by the normal z and by the closer look's deviate (`check::close`),
+//! beside a normal's count: the tails the closer look exists for.
 
 use ch12_cover::Accel;
 use ch12_cover::scene::{Layout, world};
@@ -40,6 +43,8 @@ fn main() {
     let first: u64 = args
         .get(2)
         .map_or(5000, |s| s.parse().expect("FIRST: a seed"));
+    let tails: usize = args.get(3).map_or(0, |s| s.parse().expect("N: a count"));
+    let mut kept = Vec::new();
     let dir = tempfile::tempdir().expect("a scratch directory");
     let exe = dir.path().join("book_ch07_11");
     if program == Program::Author {
@@ -80,6 +85,9 @@ fn main() {
             ppm
         };
         let picture = check::decode(&bytes).expect("a PPM");
+        if kept.len() < tails {
+            kept.push(picture.clone());
+        }
         let request = Request {
             scene: Some(Scene::Ch12),
             samples: Some(SAMPLES),
@@ -128,6 +136,9 @@ fn main() {
             SIDE as usize * y
         );
     }
+    if !kept.is_empty() {
+        print_tails(&kept);
+    }
 }
 
 /// Which program draws the correct covers.
@@ -172,4 +183,77 @@ fn build_author(checkout: &Path, scratch: &Path, exe: &Path) {
         .status()
         .expect("g++");
     assert!(status.success(), "the author's program builds");
+}
+
+/// The tails of the 4 × 4 blocks' normal z and of the closer look's deviate over `pictures`,
+/// every block-channel whose draws vary, against a normal's.
+fn print_tails(pictures: &[check::Picture]) {
+    use check::chapters::{self, Grouping, Variant};
+    use check::{close, judge, run};
+    let (w, h) = SIZE;
+    let encoding = run::book_encoding(Scene::Ch12, 255);
+    let level = |c: f64| encoding.level(c);
+    let e = run::expected_render(Scene::Ch12, Variant::default(), SIZE, SAMPLES, 255);
+    let settings = chapters::settings(Scene::Ch12, w, h, 1, run::CLOSER_SEED);
+    // Every pixel, drawn as the closer look draws a flagged block's; rows from the bottom.
+    let at: Vec<(u32, u32)> = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, h - 1 - y)))
+        .collect();
+    let grouping = Grouping {
+        samples: SAMPLES,
+        level: &level,
+    };
+    let draws = chapters::pixel_levels(
+        Scene::Ch12,
+        Variant::default(),
+        &settings,
+        &at,
+        grouping,
+        close::GROUPS,
+    );
+    let beyond = [3.0, 4.0, 4.5, 5.0];
+    // Per threshold: normal z lighter, darker; the closer look's lighter, darker.
+    let mut counts = [[0u64; 4]; 4];
+    let mut n = 0u64;
+    for picture in pictures {
+        let (bw, bh, z) = block_z(picture, &e, SIDE);
+        for (b, zb) in z.iter().enumerate().take((bw * bh) as usize) {
+            let (bx, by) = (b as u32 % bw, b as u32 / bw);
+            for k in 0..3 {
+                let (mut pixel_draws, mut observed) = (Vec::new(), Vec::new());
+                for y in by * SIDE..((by + 1) * SIDE).min(h) {
+                    for x in bx * SIDE..((bx + 1) * SIDE).min(w) {
+                        let i = (y * w + x) as usize;
+                        pixel_draws.push(draws[i][k].as_slice());
+                        observed.push(f64::from(picture.levels[3 * i + k]));
+                    }
+                }
+                if pixel_draws.iter().all(|d| d.iter().all(|&v| v == d[0])) {
+                    continue;
+                }
+                n += 1;
+                let rounding = judge::ROUNDING_VARIANCE * observed.len() as f64;
+                let r = close::deviate(&pixel_draws, &observed, rounding);
+                for (c, &x) in counts.iter_mut().zip(&beyond) {
+                    for (slot, v) in [(0, zb[k]), (2, r)] {
+                        c[slot] += u64::from(v > x);
+                        c[slot + 1] += u64::from(v < -x);
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "{n} noisy 4x4 block-channels of {} pictures\n| beyond | a normal's, each side | \
+         normal z: lighter | normal z: darker | closer look: lighter | closer look: darker |\n\
+         |---|---|---|---|---|---|",
+        pictures.len()
+    );
+    for (c, &x) in counts.iter().zip(&beyond) {
+        let normal = n as f64 * check::expect::upper_tail(x);
+        println!(
+            "| {x} | {normal:.1} | {} | {} | {} | {} |",
+            c[0], c[1], c[2], c[3]
+        );
+    }
 }
