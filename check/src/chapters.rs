@@ -67,6 +67,8 @@ pub struct Variant {
     /// A later edition's cover with its small spheres drawn by this C library's `rand()`
     /// (the published pictures' were Microsoft's).
     pub layout: Option<Rand>,
+    /// A v4 image with the spheres of v4's `dev` branch, where they differ (`later::dev_world`).
+    pub dev: Option<later::Dev>,
 }
 
 /// Each pixel's mean linear colour and the unbiased variance of its samples, top row first.
@@ -376,6 +378,13 @@ fn sampler(scene: Scene, variant: Variant, settings: &RenderSettings) -> SceneSa
                 ..*stage
             },
             _ => *stage,
+        };
+        let stage = match variant.dev.and_then(|dev| later::dev_world(&stage, dev)) {
+            Some(world) => Stage {
+                picture: Picture::Traced(world),
+                ..stage
+            },
+            None => stage,
         };
         StageSampler::with_camera_aspect(&stage, methods, w, h, aspect)
     });

@@ -8,6 +8,7 @@ use crate::mistake::{Change, Mistake, render, version, version_at};
 use crate::scene::Scene;
 use common::editions::Edition;
 use common::editions::methods::{Bounce, Fuzz, Glass, Methods, Pixels};
+use common::editions::stage::{Dev, dev_world};
 use common::editions::stage::{Levels, Picture, Published, Rand, Stage, World, all};
 
 /// The names the later editions' mistakes add, with what each means, for `check --list`.
@@ -360,6 +361,52 @@ pub fn own_versions(stage: &Stage) -> Vec<Mistake> {
             published,
         ));
     }
+    if let Some(world) = dev_world(stage, Dev::Text) {
+        let drawn = match world {
+            World::DevMetal(..) => "the centre sphere at z = -1.2".to_string(),
+            World::DevGlass { inner: Some((r, index)), .. } => format!(
+                "the hollow sphere's inside a sphere of radius {r} and index {index} (1.00/1.50), not a negative radius, and the centre sphere at z = -1.2"
+            ),
+            World::DevGlass { left, .. } if left < 1.0 => "an air bubble in water for the left sphere (index 1.00/1.33), the right metal's fuzz 1.0 and the centre sphere at z = -1.2".to_string(),
+            _ => "only the left sphere glass, the centre matte at z = -1.2".to_string(),
+        };
+        let raw = m.fuzz == Fuzz::UnitVector && world.fuzzed();
+        let drawn = if raw {
+            format!(
+                "{drawn}, its metal fuzzed about the reflection of the ray's own direction, not of its unit vector (the dev branch's #1340)"
+            )
+        } else {
+            drawn
+        };
+        own.push(version(
+            "as-the-dev-text",
+            &format!(
+                "the book's own version, not its listing: v4's dev text (its dev branch, 2024-03-25) draws this image with {drawn}"
+            ),
+            Variant {
+                dev: Some(Dev::Text),
+                // And its metal reflects the ray's own direction, not its unit one.
+                methods: Some(Methods {
+                    fuzz: match m.fuzz {
+                        Fuzz::UnitVector => Fuzz::UnitVectorOfRay,
+                        f => f,
+                    },
+                    ..m
+                }),
+                ..Variant::default()
+            },
+        ));
+    }
+    if dev_world(stage, Dev::Picture).is_some() {
+        own.push(version(
+            "as-the-dev-picture",
+            "the book's own version, not its listing: the picture v4's dev branch publishes (2024-03-25), of an air bubble in water for the left sphere (index 1.00/1.33) beside an unfuzzed metal sphere, the centre at z = -1.2 (its listings: fuzz 1.0, and for Image 16 glass of index 1.5)",
+            Variant {
+                dev: Some(Dev::Picture),
+                ..Variant::default()
+            },
+        ));
+    }
     if let (Edition::V4, Picture::Traced(World::Cover(_))) = (e, stage.picture) {
         // v4's program renders the cover at 10 spp with max_depth 20 (its text: 500 and 50).
         let program = Methods {
@@ -485,18 +532,19 @@ pub fn names(stages: &[&Stage]) -> String {
 }
 
 /// The remarks for a verdict on `stage`: whether it matched (`as_version`: as one of the book's
-/// own versions, which says how), and the first mistake named.
+/// own versions, which says how; `dev`: as v4's dev text draws it), and the first mistake named.
 #[must_use]
 pub fn notes(
     stage: &Stage,
     matched: bool,
-    as_version: bool,
+    (as_version, dev): (bool, bool),
     first_mistake: Option<&str>,
 ) -> Vec<String> {
     let mut out = Vec::new();
     if matched {
         let same = same_picture(stage);
-        if !same.is_empty() {
+        // The dev text's spheres are v4's alone: an image of another edition does not draw them.
+        if !same.is_empty() && !dev {
             out.push(format!("{} draws the same picture", names(&same)));
         }
         if !stage.methods.margin && matches!(stage.picture, Picture::Traced(_)) {

@@ -31,6 +31,8 @@ pub use decode::{Picture, decode};
 pub use run::{Outcome, Request};
 pub use scene::Scene;
 
+use crate::chapters::Variant;
+use crate::mistake::Change;
 use common::editions::picture::height_for;
 
 /// How many of the nearest scenes are checked in full when no chapter is given.
@@ -53,7 +55,11 @@ pub fn check(picture: &Picture, request: &Request) -> Outcome {
     if let Some(stage) = outcome.scene.stage() {
         let first = outcome.explained.first().map(|r| r.mistake.name);
         let said = outcome.version.is_some() || outcome.assembled;
-        let notes = later::notes(stage, outcome.matches, said, first);
+        let dev = outcome
+            .version
+            .as_ref()
+            .is_some_and(|v| matches!(v.change, Change::Render(Variant { dev: Some(_), .. })));
+        let notes = later::notes(stage, outcome.matches, (said, dev), first);
         outcome.notes.extend(notes);
     }
     if picture.past_maxval > 0 {

@@ -195,7 +195,12 @@ static bool scatter(V d, const Hit &h, V &att, V &out) {
     }
     if (b.kind == METAL) {
         att = b.albedo;
+#if defined(V4_DEV)
+        // The dev text reflects the ray's own direction, not its unit one (its #1340).
+        V r = st.fuzz == FUZZ_UNIT ? reflect(d, h.n) : reflect(unit(d), h.n);
+#else
         V r = reflect(unit(d), h.n);
+#endif
         if (st.fuzz == NO_FUZZ) {  // the first metal listings: v3 absorbs, v4 always scatters
             out = r;
             return !st.absorbs || dot(out, h.n) > 0;
@@ -360,6 +365,21 @@ static void cover() {
 static void scene(int i) {
     const V ground{real(0.8), real(0.8), 0};
     int glass_from = v4 ? 16 : 14, cam_from = v4 ? 19 : 17;
+#if defined(V4_DEV) || defined(V4_DEV_PICTURE)
+    // v4's dev text (its dev branch, 2024-03-25): the centre sphere at z = -1.2; the first glass
+    // the left sphere alone; Image 17 an air bubble in water (1/1.33) beside metal of fuzz 1; the
+    // hollow sphere an inner one of radius 0.4 and index 0.67, not a negative radius.
+    const bool dev = v4;
+#else
+    const bool dev = false;
+#endif
+#if defined(V4_DEV_PICTURE)
+    // The dev branch's own pictures of Images 16 and 17: the air bubble in both, metal unfuzzed.
+    const bool dev_picture = v4;
+#else
+    const bool dev_picture = false;
+#endif
+    const real cz = dev ? real(-1.2) : real(-1);
     if (st.pic == NORMALS || st.pic == DIFFUSE) {
         V grey{st.k, st.k, st.k};  // the diffuse chapter keeps k of the light at every bounce
         world = {ball(0, 0, -1, real(0.5), MATTE, grey), ball(0, real(-100.5), -1, 100, MATTE, grey)};
@@ -367,9 +387,14 @@ static void scene(int i) {
         bool fuzzed = i == (v4 ? 14 : 12);  // the fuzz image (v3 13, v4 15 are no render)
         real fl = fuzzed ? real(0.3) : 0, fr = fuzzed ? 1 : 0;
         world = {ball(0, real(-100.5), -1, 100, MATTE, ground),
-                 ball(0, 0, -1, real(0.5), MATTE, {real(0.7), real(0.3), real(0.3)}),
+                 ball(0, 0, cz, real(0.5), MATTE, {real(0.7), real(0.3), real(0.3)}),
                  ball(-1, 0, -1, real(0.5), METAL, {real(0.8), real(0.8), real(0.8)}, fl),
                  ball(1, 0, -1, real(0.5), METAL, {real(0.8), real(0.6), real(0.2)}, fr)};
+    } else if (i == glass_from && dev) {  // the dev text's first glass: the left sphere alone
+        world = {ball(0, real(-100.5), -1, 100, MATTE, ground),
+                 ball(0, 0, cz, real(0.5), MATTE, {real(0.1), real(0.2), real(0.5)}),
+                 ball(-1, 0, -1, real(0.5), GLASS, {}, dev_picture ? real(1.00 / 1.33) : real(1.5)),
+                 ball(1, 0, -1, real(0.5), METAL, {real(0.8), real(0.6), real(0.2)}, dev_picture ? 0 : 1)};
     } else if (i == glass_from) {  // the first glass: centre and left glass, right fuzz 1
         world = {ball(0, real(-100.5), -1, 100, MATTE, ground),
                  ball(0, 0, -1, real(0.5), GLASS, {}, real(1.5)),
@@ -381,14 +406,17 @@ static void scene(int i) {
     } else if (st.view == LENS && i == (v4 ? 23 : 21)) {
         cover();
     } else {
+        bool bubble = dev && i == glass_from + 1;  // the dev text's air bubble in water
         world = {ball(0, real(-100.5), -1, 100, MATTE, ground),
-                 ball(0, 0, -1, real(0.5), MATTE, {real(0.1), real(0.2), real(0.5)}),
-                 ball(-1, 0, -1, real(0.5), GLASS, {}, real(1.5)),
-                 ball(1, 0, -1, real(0.5), METAL, {real(0.8), real(0.6), real(0.2)}, 0)};
-        // The hollow sphere: a negative radius inside the left one (v3 -0.45 from its Image 18).
+                 ball(0, 0, cz, real(0.5), MATTE, {real(0.1), real(0.2), real(0.5)}),
+                 ball(-1, 0, -1, real(0.5), GLASS, {}, bubble ? real(1.00 / 1.33) : real(1.5)),
+                 ball(1, 0, -1, real(0.5), METAL, {real(0.8), real(0.6), real(0.2)}, bubble && !dev_picture ? 1 : 0)};
+        // The hollow sphere: a negative radius inside the left one (v3 -0.45 from its Image 18),
+        // or in the dev text a sphere of index 1/1.5.
         if (i > glass_from + 1) {
-            real r = !v4 && i >= 18 ? real(-0.45) : real(-0.4);
-            world.insert(world.begin() + 3, ball(-1, 0, -1, r, GLASS, {}, real(1.5)));
+            real r = !v4 && i >= 18 ? real(-0.45) : dev ? real(0.4) : real(-0.4);
+            real index = dev ? real(0.67) : real(1.5);
+            world.insert(world.begin() + 3, ball(-1, 0, -1, r, GLASS, {}, index));
         }
     }
 }

@@ -142,6 +142,34 @@ fn the_programs_mistakes_are_named_first() {
     }
 }
 
+#[test]
+fn v4s_dev_text_is_one_of_the_books_own_versions() {
+    // A week after the release these stages follow, v4's dev branch moved the centre sphere to
+    // z = -1.2, made the first glass the left sphere alone, Image 17 an air bubble in water, the
+    // hollow sphere a bubble by its index, and fuzzed metal about the ray's own (not unit)
+    // reflection; its own pictures of Images 16 and 17 show the
+    // bubble beside unfuzzed metal. A follower of that text is right: each such image matches as
+    // that version, which is tried only once the listing has not matched.
+    for (image, define, version) in [
+        (14, "V4_DEV", "as-the-dev-text"),
+        (16, "V4_DEV", "as-the-dev-text"),
+        (17, "V4_DEV", "as-the-dev-text"),
+        (18, "V4_DEV", "as-the-dev-text"),
+        (16, "V4_DEV_PICTURE", "as-the-dev-picture"),
+    ] {
+        let stage = find(Edition::V4, image).unwrap();
+        two_of_three(|k| {
+            let file = render(stage, 120, 30, 50 + k, &[define]);
+            let o = check(&file, None, Some(30));
+            found_and_matched(&o, stage)?;
+            match o.version.as_ref().map(|v| v.name) {
+                Some(v) if v == version => Ok(()),
+                _ => Err(format!("{define}, not {version}: {}", account(&o))),
+            }
+        });
+    }
+}
+
 /// `Ok` if the check found `stage` (or an image drawing the same picture) and matched it.
 fn found_and_matched(o: &Outcome, stage: &Stage) -> Result<(), String> {
     match (o.matches, o.scene.stage()) {

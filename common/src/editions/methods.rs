@@ -44,6 +44,10 @@ pub enum Fuzz {
     InBall,
     /// fuzz · a unit vector, added to the unit reflection (v4's text).
     UnitVector,
+    /// fuzz · a unit vector, added to the reflection of the ray's own direction, not made unit
+    /// first (v4's dev text of 2024-03-25, its #1340; upstream restored the unit in #1499), so
+    /// a longer ray is fuzzed less.
+    UnitVectorOfRay,
 }
 
 /// How glass chooses between reflecting and refracting.
@@ -118,6 +122,9 @@ impl Scattering for Methods {
                     Fuzz::None => reflected,
                     Fuzz::InBall => reflected + fuzz * random_in_unit_sphere(rng),
                     Fuzz::UnitVector => reflected + fuzz * random_unit_vector(rng),
+                    Fuzz::UnitVectorOfRay => {
+                        reflect(ray.direction, normal) + fuzz * random_unit_vector(rng)
+                    }
                 };
                 if self.absorbs && scattered.dot(normal) <= 0.0 {
                     return None;

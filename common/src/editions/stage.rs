@@ -28,6 +28,56 @@ pub enum World {
     GlassFirst,
     /// The final scene, its small spheres from this C library's `rand()`.
     Cover(Rand),
+    /// v4's dev text (see [`dev_world`]): the metal chapter's four with the centre at z = −1.2.
+    DevMetal(f64, f64),
+    /// v4's dev text: a blue matte centre at z = −1.2, the left sphere glass of index `left`
+    /// with a sphere of (radius, index) inside it if `inner` (a bubble by its index, not a
+    /// negative radius), the right metal of `fuzz`.
+    DevGlass {
+        /// The left sphere's index of refraction.
+        left: f64,
+        /// The sphere inside it, (radius, index of refraction).
+        inner: Option<(f64, f64)>,
+        /// The right metal sphere's fuzz.
+        fuzz: f64,
+    },
+}
+
+/// Which of v4's `dev` branch's versions of an image: its text's listing, or its picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dev {
+    /// The dev text's listing.
+    Text,
+    /// The picture the dev branch publishes (only Images 16 and 17 are rendered anew there):
+    /// both of the air bubble, beside a metal sphere unfuzzed where the listings say fuzz 1.
+    Picture,
+}
+
+/// v4's spheres as its `dev` branch draws them (2024-03-25, a week after the release this crate
+/// follows), where they differ: the text puts the centre sphere at z = −1.2 from the metal
+/// chapter on, makes the first glass the left sphere alone, "sometimes reflects" an air bubble
+/// in water (index 1/1.33) beside metal of fuzz 1, and the hollow sphere an inner sphere of
+/// radius 0.4 and index 0.67 (its 1.00/1.50), not a negative radius. Readers meet both.
+#[must_use]
+pub fn dev_world(stage: &Stage, dev: Dev) -> Option<World> {
+    if stage.edition != Edition::V4 {
+        return None;
+    }
+    let glass = |left, inner, fuzz| World::DevGlass { left, inner, fuzz };
+    let bubble = 1.0 / 1.33;
+    match (stage.picture, dev) {
+        (Picture::Traced(World::AllGlass), Dev::Text) => Some(glass(1.5, None, 1.0)),
+        (Picture::Traced(World::Glass(None)), Dev::Text) => Some(glass(bubble, None, 1.0)),
+        // The dev branch's pictures of Images 16 and 17: the bubble in both, the metal unfuzzed.
+        (Picture::Traced(World::AllGlass | World::Glass(None)), Dev::Picture) => {
+            Some(glass(bubble, None, 0.0))
+        }
+        (Picture::Traced(World::Metal(l, r)), Dev::Text) => Some(World::DevMetal(l, r)),
+        (Picture::Traced(World::Glass(Some(_))), Dev::Text) => {
+            Some(glass(1.5, Some((0.4, 0.67)), 0.0))
+        }
+        _ => None,
+    }
 }
 
 impl World {
@@ -40,14 +90,15 @@ impl World {
     /// Whether it has a glass sphere.
     #[must_use]
     pub fn has_glass(self) -> bool {
-        self.has_metal() && !matches!(self, World::Metal(..))
+        self.has_metal() && !matches!(self, World::Metal(..) | World::DevMetal(..))
     }
 
     /// Whether a metal sphere in it is fuzzed, so the fuzz's method shows.
     #[must_use]
     pub fn fuzzed(self) -> bool {
         match self {
-            World::Metal(left, right) => left > 0.0 || right > 0.0,
+            World::Metal(left, right) | World::DevMetal(left, right) => left > 0.0 || right > 0.0,
+            World::DevGlass { fuzz, .. } => fuzz > 0.0,
             World::AllGlass | World::Cover(_) => true,
             World::Diffuse(_) | World::Glass(_) | World::GlassFirst | World::Wide => false,
         }

@@ -97,6 +97,30 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
             ]
         }
         World::Cover(rand) => cover_spheres(rand),
+        World::DevMetal(left, right) => vec![
+            ground,
+            ball(0.0, 0.0, -1.2, 0.5, matte(0.7, 0.3, 0.3)),
+            ball(
+                -1.0,
+                0.0,
+                -1.0,
+                0.5,
+                Material::metal(Color::splat(0.8), left),
+            ),
+            gold(right),
+        ],
+        World::DevGlass { left, inner, fuzz } => {
+            let mut list = vec![
+                ground,
+                ball(0.0, 0.0, -1.2, 0.5, matte(0.1, 0.2, 0.5)),
+                ball(-1.0, 0.0, -1.0, 0.5, Material::dielectric(left)),
+            ];
+            list.extend(
+                inner.map(|(r, index)| ball(-1.0, 0.0, -1.0, r, Material::dielectric(index))),
+            );
+            list.push(gold(fuzz));
+            list
+        }
     };
     HittableList { objects: list }
 }
@@ -138,5 +162,27 @@ mod tests {
         assert_eq!(w.objects[3].radius, -0.4);
         assert_eq!(cover_spheres(Rand::Glibc).len(), 487);
         assert_eq!(cover_spheres(Rand::Msvc).len(), 484);
+    }
+
+    #[test]
+    fn v4s_dev_text_moves_the_centre_and_makes_the_hollow_a_bubble_by_its_index() {
+        use crate::editions::Edition;
+        use crate::editions::stage::{Dev, dev_world, find};
+        let v4 = |image| find(Edition::V4, image).expect("a v4 image");
+        let hollow = spheres(dev_world(v4(18), Dev::Text).expect("the dev hollow sphere"));
+        assert_eq!(hollow.objects[1].center.z, -1.2);
+        let inner = &hollow.objects[3];
+        assert_eq!(
+            (inner.radius, inner.material),
+            (0.4, Material::dielectric(0.67))
+        );
+        // The camera chapter's two spheres, and v3, are as they were; the dev branch's
+        // pictures are new only for Images 16 and 17.
+        assert_eq!(dev_world(v4(19), Dev::Text), None);
+        assert_eq!(dev_world(find(Edition::V3, 16).unwrap(), Dev::Text), None);
+        let pictured: Vec<u32> = (13..=22)
+            .filter(|&i| dev_world(v4(i), Dev::Picture).is_some())
+            .collect();
+        assert_eq!(pictured, [16, 17]);
     }
 }
