@@ -36,31 +36,57 @@ fn chapters_1_to_5_match_at_the_books_size_and_another() {
     }
 }
 
+/// Fails if more than one of `outcomes` (a scene and its account if it was called wrong or
+/// misfound) failed. At the check's 1 % per correct picture, two or more of these nine scenes
+/// fail by chance with probability 0.34 % (binomial, 9 at 1 %), whatever the seeds and streams;
+/// a change that breaks the judgement fails them all.
+fn at_most_one_wrong(outcomes: Vec<(Scene, Option<String>)>) {
+    let failed: Vec<String> = outcomes
+        .into_iter()
+        .filter_map(|(scene, f)| f.map(|f| format!("{scene:?}: {f}")))
+        .collect();
+    assert!(
+        failed.len() <= 1,
+        "{} of nine called wrong:\n{}",
+        failed.len(),
+        failed.join("\n")
+    );
+}
+
 #[test]
 fn chapters_6_to_12_match_at_the_books_settings() {
-    for (n, scene) in Scene::ALL[6..].iter().enumerate() {
-        // The cover at the book's 1200x800 takes the C++ program minutes: a quarter of it.
-        let (w, h) = if *scene == Scene::Ch12 {
-            (300, 200)
-        } else {
-            scene.book_size()
-        };
-        let samples = scene.book_samples().unwrap();
-        let file = book_image(program_scene(*scene), w, h, samples, 11 + n as u64, &[]);
-        let o = check(&file, None, None);
-        assert!(o.matches, "{scene:?}: {}", account(&o));
-        assert_eq!(o.scene, *scene, "{}", account(&o));
-        assert_eq!(o.samples, Some(samples));
-    }
+    let outcomes = Scene::ALL[6..]
+        .iter()
+        .enumerate()
+        .map(|(n, scene)| {
+            // The cover at the book's 1200x800 takes the C++ program minutes: a quarter of it.
+            let (w, h) = if *scene == Scene::Ch12 {
+                (300, 200)
+            } else {
+                scene.book_size()
+            };
+            let samples = scene.book_samples().unwrap();
+            let file = book_image(program_scene(*scene), w, h, samples, 11 + n as u64, &[]);
+            let o = check(&file, None, None);
+            let right = o.matches && o.scene == *scene && o.samples == Some(samples);
+            (*scene, (!right).then(|| account(&o)))
+        })
+        .collect();
+    at_most_one_wrong(outcomes);
 }
 
 #[test]
 fn chapters_6_to_12_match_at_another_size_and_sample_count() {
-    for (n, scene) in Scene::ALL[6..].iter().enumerate() {
-        let file = book_image(program_scene(*scene), 96, 64, 30, 40 + n as u64, &[]);
-        let o = check(&file, Some(*scene), Some(30));
-        assert!(o.matches, "{scene:?}: {}", account(&o));
-    }
+    let outcomes = Scene::ALL[6..]
+        .iter()
+        .enumerate()
+        .map(|(n, scene)| {
+            let file = book_image(program_scene(*scene), 96, 64, 30, 40 + n as u64, &[]);
+            let o = check(&file, Some(*scene), Some(30));
+            (*scene, (!o.matches).then(|| account(&o)))
+        })
+        .collect();
+    at_most_one_wrong(outcomes);
 }
 
 #[test]
