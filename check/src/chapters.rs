@@ -15,7 +15,7 @@ use common::book::hittable::{HitRecord, Hittable, HittableList};
 use common::book::material::{Material, Scatter};
 use common::book::random::{PixelRng, pixel_rng, random_on_hemisphere};
 use common::book::ray::Ray;
-use common::book::sampling::{Sampler, Sampling};
+use common::book::sampling::{Sampler, Sampling, pixel_color};
 use common::book::sphere::Sphere;
 use common::book::trace::{MAX_DEPTH, Scattering};
 use common::book::vec3::{Color, Point3};
@@ -252,30 +252,32 @@ pub fn pixel_levels(
         samples: n * groups,
     };
     let sample = sampler(scene, variant, settings);
-    let (w, h) = (f64::from(settings.width), f64::from(settings.height));
+    let size = (settings.width, settings.height);
     pixels
         .par_iter()
         .map(|&(i, j)| {
             let index = u64::from(j) * u64::from(settings.width) + u64::from(i);
             let mut s = Sampler::new(pixel_rng(settings.stream(), index));
-            let mut levels: [Vec<f64>; 3] = Default::default();
-            let mut sum = [0.0; 3];
-            for k in 0..n * groups {
-                let (du, dv) = sampling.offset(k, &mut s.rng);
-                let c = sample.color((f64::from(i) + du) / w, (f64::from(j) + dv) / h, &mut s);
+            // The book's pixel loop draws the samples; each group of n is written as a level.
+            let drawn = std::cell::RefCell::new((<[Vec<f64>; 3]>::default(), [0.0; 3], 0));
+            pixel_color(i, j, size, sampling, &mut s, |u, v, s| {
+                let c = sample.color(u, v, s);
                 // A non-finite sample counts as black, as in the grouped render.
-                let c = if c.is_finite() { c } else { Color::default() };
-                for (total, x) in sum.iter_mut().zip([c.x, c.y, c.z]) {
+                let finite = if c.is_finite() { c } else { Color::default() };
+                let (levels, sum, count) = &mut *drawn.borrow_mut();
+                for (total, x) in sum.iter_mut().zip([finite.x, finite.y, finite.z]) {
                     *total += x;
                 }
-                if (k + 1) % n == 0 {
-                    for (l, total) in levels.iter_mut().zip(&mut sum) {
+                *count += 1;
+                if *count % n == 0 {
+                    for (l, total) in levels.iter_mut().zip(sum.iter_mut()) {
                         l.push((grouping.level)(*total / f64::from(n)));
                         *total = 0.0;
                     }
                 }
-            }
-            levels
+                c
+            });
+            drawn.into_inner().0
         })
         .collect()
 }

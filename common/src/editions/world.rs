@@ -40,6 +40,33 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
             Material::metal(Color::new(0.8, 0.6, 0.2), fuzz),
         )
     };
+    // The metal chapter's four, the centre sphere at z = `centre`.
+    let metal = |centre, left, right| {
+        vec![
+            ground,
+            ball(0.0, 0.0, centre, 0.5, matte(0.7, 0.3, 0.3)),
+            ball(
+                -1.0,
+                0.0,
+                -1.0,
+                0.5,
+                Material::metal(Color::splat(0.8), left),
+            ),
+            gold(right),
+        ]
+    };
+    // The glass chapter's: a blue matte centre at z = `centre`, the left sphere of index
+    // `left` with a sphere of (radius, index) inside it if given, the right metal of `fuzz`.
+    let glassy = |centre, left, inner: Option<(f64, f64)>, fuzz| {
+        let mut list = vec![
+            ground,
+            ball(0.0, 0.0, centre, 0.5, matte(0.1, 0.2, 0.5)),
+            ball(-1.0, 0.0, -1.0, 0.5, Material::dielectric(left)),
+        ];
+        list.extend(inner.map(|(r, index)| ball(-1.0, 0.0, -1.0, r, Material::dielectric(index))));
+        list.push(gold(fuzz));
+        list
+    };
     let list = match world {
         World::Diffuse(albedo) => on_the_ground()
             .objects
@@ -52,18 +79,7 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
                 )
             })
             .collect(),
-        World::Metal(left, right) => vec![
-            ground,
-            ball(0.0, 0.0, -1.0, 0.5, matte(0.7, 0.3, 0.3)),
-            ball(
-                -1.0,
-                0.0,
-                -1.0,
-                0.5,
-                Material::metal(Color::splat(0.8), left),
-            ),
-            gold(right),
-        ],
+        World::Metal(left, right) => metal(-1.0, left, right),
         World::AllGlass => vec![
             ground,
             ball(0.0, 0.0, -1.0, 0.5, glass),
@@ -79,16 +95,7 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
                 gold(0.0),
             ]
         }
-        World::Glass(bubble) => {
-            let mut list = vec![
-                ground,
-                ball(0.0, 0.0, -1.0, 0.5, matte(0.1, 0.2, 0.5)),
-                ball(-1.0, 0.0, -1.0, 0.5, glass),
-            ];
-            list.extend(bubble.map(|r| ball(-1.0, 0.0, -1.0, r, glass)));
-            list.push(gold(0.0));
-            list
-        }
+        World::Glass(bubble) => glassy(-1.0, 1.5, bubble.map(|r| (r, 1.5)), 0.0),
         World::Wide => {
             let r = std::f64::consts::FRAC_PI_4.cos();
             vec![
@@ -97,30 +104,8 @@ pub fn spheres(world: World) -> HittableList<Sphere<Material>> {
             ]
         }
         World::Cover(rand) => cover_spheres(rand),
-        World::DevMetal(left, right) => vec![
-            ground,
-            ball(0.0, 0.0, -1.2, 0.5, matte(0.7, 0.3, 0.3)),
-            ball(
-                -1.0,
-                0.0,
-                -1.0,
-                0.5,
-                Material::metal(Color::splat(0.8), left),
-            ),
-            gold(right),
-        ],
-        World::DevGlass { left, inner, fuzz } => {
-            let mut list = vec![
-                ground,
-                ball(0.0, 0.0, -1.2, 0.5, matte(0.1, 0.2, 0.5)),
-                ball(-1.0, 0.0, -1.0, 0.5, Material::dielectric(left)),
-            ];
-            list.extend(
-                inner.map(|(r, index)| ball(-1.0, 0.0, -1.0, r, Material::dielectric(index))),
-            );
-            list.push(gold(fuzz));
-            list
-        }
+        World::DevMetal(left, right) => metal(-1.2, left, right),
+        World::DevGlass { left, inner, fuzz } => glassy(-1.2, left, inner, fuzz),
     };
     HittableList { objects: list }
 }
