@@ -1,10 +1,14 @@
 //! χ² goodness of fit of every sampler the chapters use, in the manner of Mitsuba 3 and pbrt-v4:
 //! equal-solid-angle (or equal-area, equal-volume) cells, expected counts integrated exactly per
-//! cell, sparse cells pooled, α = 0.01 with a Šidák correction across the normals tested.
+//! cell, sparse cells pooled.
 //!
-//! The default run draws 200 000 samples per test; the long runs (10 million samples per test,
+//! The level is the file's, not one test's: a right sampler fails any of the eleven χ² tests
+//! below with probability at most [`FAMILY`] (0.1 %, Šidák across them), at any seed and so
+//! under any change of random streams. Each test draws 500 000 samples, enough at that level to
+//! reject a sampler that loses a tenth of one octant at every seed
+//! (`the_test_rejects_a_slightly_wrong_sampler`). The long runs (10 million samples per test,
 //! and the short tests at 100 seeds each) are
-//! `cargo test --release -p weekend-tests --test sampling_chi2 -- --ignored`.
+//! `cargo test --release -p weekend-tests --test all -- sampling_chi2 --ignored`.
 
 use common::Vec3;
 use common::book::diffuse::Diffuse;
@@ -15,15 +19,24 @@ use std::f64::consts::PI;
 use weekend_tests::bins::{SphereBins, mass};
 use weekend_tests::stats::{Chi2, chi2_test, ks_uniform, sidak};
 
-const ALPHA: f64 = 0.01;
+/// The chance that a right sampler fails any of this file's short χ² tests, whatever the seed.
+const FAMILY: f64 = 0.001;
+/// The short χ² tests: unit vector, ball, disk, and four normals each for the exact Lambertian
+/// and the in-ball bounce against its own density.
+const CHI2_TESTS: u32 = 11;
 const N_MU: usize = 21;
 const N_PHI: usize = 40;
-const SAMPLES: u64 = 200_000;
+const SAMPLES: u64 = 500_000;
 const LONG: u64 = 10_000_000;
 /// The seed every short test draws with.
 const SEED: u64 = 0xC41;
 /// How many seeds the test of the tests runs the short tests at.
 const SEEDS: u64 = 100;
+
+/// One short χ² test's level: [`FAMILY`] shared among the [`CHI2_TESTS`] by Šidák.
+fn level() -> f64 {
+    sidak(FAMILY, CHI2_TESTS)
+}
 
 /// The normals the diffuse samplers are tested about: the axes and two oblique directions.
 fn normals() -> [Vec3; 4] {
@@ -126,31 +139,30 @@ fn assert_fits(what: &str, r: &Chi2, level: f64) {
 
 #[test]
 fn random_unit_vector_is_uniform_on_the_sphere() {
-    assert_fits("unit vector", &unit_vector_chi2(SAMPLES), ALPHA);
+    assert_fits("unit vector", &unit_vector_chi2(SAMPLES), level());
 }
 
 #[test]
 fn random_in_unit_sphere_is_uniform_in_the_ball() {
-    assert_fits("unit ball", &ball_chi2(SAMPLES), ALPHA);
+    assert_fits("unit ball", &ball_chi2(SAMPLES), level());
 }
 
 #[test]
 fn random_in_unit_disk_is_uniform_in_the_disk() {
-    assert_fits("unit disk", &disk_chi2(SAMPLES), ALPHA);
+    assert_fits("unit disk", &disk_chi2(SAMPLES), level());
 }
 
 #[test]
 fn exact_lambertian_follows_cos_theta_over_pi() {
-    let level = sidak(ALPHA, normals().len() as u32);
     for n in normals() {
         let r = diffuse_chi2(Diffuse::Lambertian, n, SAMPLES, mass::cosine);
-        assert_fits(&format!("Lambertian about {n:?}"), &r, level);
+        assert_fits(&format!("Lambertian about {n:?}"), &r, level());
     }
 }
 
 #[test]
 fn books_in_ball_diffuse_is_not_lambertian_but_follows_cos_cubed() {
-    let level = sidak(ALPHA, normals().len() as u32);
+    let level = level();
     for n in normals() {
         // Against Lambert's law it fails, overwhelmingly (the known failure of the book).
         let wrong = diffuse_chi2(Diffuse::InBall, n, SAMPLES, mass::cosine);
@@ -183,18 +195,27 @@ fn octant_loss_chi2(seed: u64, loss: f64, n: u64) -> Chi2 {
     chi2_test(&bins.counts, &bins.expected(mass::uniform))
 }
 
+/// The seeds the power test draws its wrong sampler at.
+const POWER_SEEDS: u64 = 5;
+
 #[test]
 fn the_test_rejects_a_slightly_wrong_sampler() {
-    // A uniform sphere sampler that loses 10% of the directions in one octant must fail, so the
-    // test sees more than the gross cos³ error. (Its power has limits: a 3% loss in an octant,
-    // 0.5 standard errors per cell at this count, gave p = 0.32 and passes unseen; the test of
-    // the tests below sees it.)
-    let r = octant_loss_chi2(SEED, 0.1, SAMPLES);
-    eprintln!(
-        "10% octant loss: χ² = {:.1}, p = {:.2e}",
-        r.statistic, r.p_value
-    );
-    assert!(r.p_value < ALPHA);
+    // A uniform sphere sampler that loses 10 % of the directions in one octant must fail at the
+    // short tests' level at every one of five seeds, so the tests see more than the gross cos³
+    // error. Its χ² was 1306 to 1458 on 839 dof, against a limit near 1000, at each of 100 seeds
+    // (the test of the tests below): out of reach of chance. A 3 % loss passes the short test at
+    // all 100; the test of the tests sees it.
+    for k in 0..POWER_SEEDS {
+        let r = octant_loss_chi2(SEED + k, 0.1, SAMPLES);
+        eprintln!(
+            "10% octant loss at seed {}: χ² = {:.1} on {} dof, p = {:.2e}",
+            SEED + k,
+            r.statistic,
+            r.dof,
+            r.p_value
+        );
+        assert!(r.p_value < level(), "missed at seed {}: {r:?}", SEED + k);
+    }
     // And a sample below the horizon of a hemisphere density fails at once.
     let mut bins = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), N_MU, N_PHI);
     bins.add(Vec3::new(0.0, 0.0, -1.0));
@@ -205,10 +226,10 @@ fn the_test_rejects_a_slightly_wrong_sampler() {
 #[test]
 #[ignore = "long: 10 million samples per test (about a minute in release)"]
 fn long_run_of_every_sampler() {
-    assert_fits("unit vector", &unit_vector_chi2(LONG), ALPHA);
-    assert_fits("unit ball", &ball_chi2(LONG), ALPHA);
-    assert_fits("unit disk", &disk_chi2(LONG), ALPHA);
-    let level = sidak(ALPHA, normals().len() as u32);
+    let level = level();
+    assert_fits("unit vector", &unit_vector_chi2(LONG), level);
+    assert_fits("unit ball", &ball_chi2(LONG), level);
+    assert_fits("unit disk", &disk_chi2(LONG), level);
     for n in normals() {
         let r = diffuse_chi2(Diffuse::Lambertian, n, LONG, mass::cosine);
         assert_fits(&format!("Lambertian about {n:?}"), &r, level);
@@ -235,9 +256,11 @@ fn p_values_uniform(what: &str, p_values: &[f64]) -> f64 {
 #[ignore = "long: the short diffuse tests at 100 seeds (about a minute in release)"]
 fn the_short_tests_p_values_are_uniform_over_seeds() {
     // One short test at one seed is one draw: at its level it rejects a right sampler now and then
-    // (Šidák's 1 % across the four normals), and a change of stream draws anew. Its p-values over
-    // many seeds tell a chance rejection from a pattern: uniform for a right sampler, leaning to
-    // 0 for a wrong one, even one too slightly wrong for any single short test to see.
+    // (0.1 % across the file's tests), and a change of stream draws anew. Its p-values over many
+    // seeds tell a chance rejection from a pattern: uniform for a right sampler, leaning to 0 for
+    // a wrong one, even one too slightly wrong for most single short tests to see. The three
+    // Kolmogorov–Smirnov tests share the file's level.
+    let ks_level = sidak(FAMILY, 3);
     for (diffuse, mass) in [
         (Diffuse::InBall, mass::cos_cubed as fn(f64, f64) -> f64),
         (Diffuse::Lambertian, mass::cosine),
@@ -247,18 +270,24 @@ fn the_short_tests_p_values_are_uniform_over_seeds() {
             .map(|(k, n)| diffuse_chi2_at(SEED + k, diffuse, n, SAMPLES, mass).p_value)
             .collect();
         let p = p_values_uniform(&format!("{diffuse:?}"), &p_values);
-        assert!(p > ALPHA, "{diffuse:?}: p-values not uniform over seeds");
+        assert!(p > ks_level, "{diffuse:?}: p-values not uniform over seeds");
     }
-    // The 3% octant loss that passes a short test at its seed leans them: rejected.
-    let leaning: Vec<f64> = (0..SEEDS)
-        .map(|k| octant_loss_chi2(SEED + k, 0.03, SAMPLES).p_value)
-        .collect();
-    let at_seed = octant_loss_chi2(SEED, 0.03, SAMPLES);
-    eprintln!(
-        "3% octant loss at the short tests' seed: p = {:.2}",
-        at_seed.p_value
+    // The short test's power over the seeds: a 10 % octant loss rejected at all 100, a 3 % loss
+    // at none (when last run), though its p-values lean: the Kolmogorov–Smirnov test sees that.
+    let rejected = |loss: f64| {
+        let p: Vec<f64> = (0..SEEDS)
+            .map(|k| octant_loss_chi2(SEED + k, loss, SAMPLES).p_value)
+            .collect();
+        let n = p.iter().filter(|&&v| v < level()).count();
+        eprintln!("{loss} octant loss: the short test rejects {n} of {SEEDS} seeds");
+        (n, p)
+    };
+    assert_eq!(
+        rejected(0.1).0,
+        SEEDS as usize,
+        "a 10% loss missed at some seed"
     );
-    assert!(at_seed.p_value > ALPHA);
+    let (_, leaning) = rejected(0.03);
     let p = p_values_uniform("3% octant loss", &leaning);
-    assert!(p < ALPHA, "the test of the tests missed a 3% loss");
+    assert!(p < ks_level, "the test of the tests missed a 3% loss");
 }

@@ -10,7 +10,9 @@
 //! is called wrong, so of the 42 images here four or more fail with probability 0.07 %
 //! (binomial, 42 at 1 %); a misfound image counts as a failure too.
 
-use crate::support::{account, check, first_mistake, program, two_of_three};
+use crate::support::{
+    account, at_most_one_failed, check, program, two_of_three, unless_named_first,
+};
 use check::{Outcome, Scene};
 use common::editions::Edition;
 use common::editions::picture::height_for;
@@ -106,6 +108,7 @@ fn a_float_programs_acne_is_its_own_at_the_editions_settings() {
 fn the_programs_mistakes_are_named_first() {
     // The editions' own methods; the image-level slips (gamma, rows, channels) are the same
     // transforms for every edition and are named in the 2016 program's tests.
+    let mut outcomes = Vec::new();
     for (define, edition, image, name) in [
         ("LEARNER_ACNE", Edition::V4, 9, "acne"),
         (
@@ -137,9 +140,10 @@ fn the_programs_mistakes_are_named_first() {
         let stage = find(edition, image).unwrap();
         let file = render(stage, 160, 30, 11, &[define]);
         let o = check(&file, Some(Scene::of_stage(stage)), Some(30));
-        assert!(!o.matches, "{define} passes: {}", account(&o));
-        assert_eq!(first_mistake(&o), Some(name), "{define}: {}", account(&o));
+        outcomes.push((define.to_owned(), unless_named_first(&o, name)));
     }
+    // Six mistakes at one seed each: two missed by chance at most 0.15 % of the time.
+    at_most_one_failed(outcomes);
 }
 
 #[test]

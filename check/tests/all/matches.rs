@@ -36,20 +36,13 @@ fn chapters_1_to_5_match_at_the_books_size_and_another() {
     }
 }
 
-/// Fails if more than one of `outcomes` (a scene and its account if it was called wrong or
-/// misfound) failed. At the check's 1 % per correct picture, two or more of these nine scenes
-/// fail by chance with probability 0.34 % (binomial, 9 at 1 %), whatever the seeds and streams;
-/// a change that breaks the judgement fails them all.
+/// [`support::at_most_one_failed`] for the nine scenes of chapters 6 to 12: 0.34 % by chance.
 fn at_most_one_wrong(outcomes: Vec<(Scene, Option<String>)>) {
-    let failed: Vec<String> = outcomes
-        .into_iter()
-        .filter_map(|(scene, f)| f.map(|f| format!("{scene:?}: {f}")))
-        .collect();
-    assert!(
-        failed.len() <= 1,
-        "{} of nine called wrong:\n{}",
-        failed.len(),
-        failed.join("\n")
+    support::at_most_one_failed(
+        outcomes
+            .into_iter()
+            .map(|(scene, f)| (format!("{scene:?}"), f))
+            .collect(),
     );
 }
 
@@ -111,18 +104,25 @@ fn glass_at_a_few_samples_matches_by_measured_levels_where_a_normal_model_fails(
         expected(&m, encoding, n),
         expected_measured(&m, encoding, n),
     );
+    // Over 100 of the C++ program's seeds the normal model called 43 wrong and the measured
+    // levels 1. At 60 seeds, fewer than 12 of the model's (its rate 20 %) or more than 4 of the
+    // measured (6.7 %) happen by chance with probability about 1e-4 and 3e-4 (binomial, at 43 %
+    // and 1 %; 6e-3 if the measured rate were 2 %).
     let (mut model_alarms, mut alarms) = (0, 0);
-    for seed in 3000..3012 {
+    for seed in 3000..3060 {
         let file = book_image("11", 200, 100, n, seed, &[]);
         let picture = check::decode(&file).unwrap();
         model_alarms += u32::from(!judge_noisy(&picture, &modelled).pass);
         alarms += u32::from(!judge_noisy(&picture, &measured).pass);
     }
     assert!(
-        model_alarms >= 2,
-        "the normal model's false alarms: {model_alarms} of 12"
+        model_alarms >= 12,
+        "the normal model's false alarms: {model_alarms} of 60"
     );
-    assert_eq!(alarms, 0, "false alarms with measured levels");
+    assert!(
+        alarms <= 4,
+        "false alarms with measured levels: {alarms} of 60"
+    );
 }
 
 #[test]

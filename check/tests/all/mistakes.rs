@@ -8,7 +8,10 @@ use check::Scene;
 use common::book::image::{Gamma, Image};
 use common::museum::bug::{Bug, Exhibit};
 use common::plumbing::render::RenderSettings;
-use support::{account, book_image, check, early_image, first_mistake, program_scene};
+use support::{
+    account, at_most_one_failed, book_image, check, early_image, first_mistake, program_scene,
+    unless_named_first,
+};
 
 fn named_first(file: &[u8], scene: Option<Scene>, samples: Option<u32>, name: &str) {
     let o = check(file, scene, samples);
@@ -74,13 +77,22 @@ const CASES: [Case; 12] = [
     ("LEARNER_WRAP_TEXT", Scene::Ch09, (100, 50), false, "wrap"),
 ];
 
-/// Renders each of `CASES[range]` with its switch on and asserts its mistake is named first.
+/// Renders each of `CASES[range]` with its switch on and asserts that its mistake is named
+/// first, for all but at most one of them ([`support::at_most_one_failed`]: for eight, 0.28 %
+/// by chance).
 fn cases_named_first(range: std::ops::Range<usize>) {
-    for n in range {
-        let (define, scene, (w, h), given, name) = CASES[n];
-        let file = book_image(program_scene(scene), w, h, 100, 70 + n as u64, &[define]);
-        named_first(&file, given.then_some(scene), None, name);
-    }
+    let outcomes = range
+        .map(|n| {
+            let (define, scene, (w, h), given, name) = CASES[n];
+            let file = book_image(program_scene(scene), w, h, 100, 70 + n as u64, &[define]);
+            let o = check(&file, given.then_some(scene), None);
+            (
+                format!("{define} on {scene:?}"),
+                unless_named_first(&o, name),
+            )
+        })
+        .collect();
+    at_most_one_failed(outcomes);
 }
 
 // Two tests, not one, so that the test threads share the compiles and renders evenly.
@@ -102,16 +114,23 @@ fn a_camera_that_keeps_the_books_aspect_is_named() {
 
 #[test]
 fn fewer_samples_are_named_not_called_wrong() {
-    // The second is estimated as about 9 spp, and fits only at another count near it.
+    // Four claims, each false by chance at most at the check's 1 %: two false 0.06 % of the time.
+    let mut outcomes = Vec::new();
     for ((w, h), seed) in [((100, 50), 9), ((200, 100), 2000)] {
         let file = book_image("9", w, h, 10, seed, &[]);
         let o = check(&file, None, None);
-        assert_eq!(first_mistake(&o), Some("fewer-samples"), "{}", account(&o));
         let verdict = check::report::verdict("f", &o);
-        assert!(verdict.contains("as noisy as about"), "{verdict}");
+        let named =
+            first_mistake(&o) == Some("fewer-samples") && verdict.contains("as noisy as about");
+        outcomes.push((format!("{w}x{h} named"), (!named).then(|| account(&o))));
         // Told the count, the check finds nothing wrong.
-        assert!(check(&file, Some(Scene::Ch09), Some(10)).matches);
+        let told = check(&file, Some(Scene::Ch09), Some(10));
+        outcomes.push((
+            format!("{w}x{h} told"),
+            (!told.matches).then(|| account(&told)),
+        ));
     }
+    at_most_one_failed(outcomes);
 }
 
 #[test]
@@ -160,6 +179,7 @@ fn every_museum_exhibit_shown_by_its_chapter_is_named() {
         (Scene::Ch09, Bug::LeavingSchlick.fixed(), (200, 100)),
         (Scene::Ch11, Bug::DefocusFromCentre.shown(), (100, 50)),
     ];
+    let mut outcomes = Vec::new();
     for (n, (scene, exhibit, size)) in cases.into_iter().enumerate() {
         let name = clap::ValueEnum::to_possible_value(&exhibit.bug)
             .unwrap()
@@ -167,9 +187,10 @@ fn every_museum_exhibit_shown_by_its_chapter_is_named() {
             .to_owned();
         let file = exhibit_file(scene, exhibit, size, 90 + n as u64);
         let o = check(&file, Some(scene), None);
-        assert!(!o.matches, "{name}: {}", account(&o));
-        assert_eq!(first_mistake(&o), Some(name.as_str()), "{}", account(&o));
+        outcomes.push((name.clone(), unless_named_first(&o, &name)));
     }
+    // Eight exhibits: two missed by chance at most 0.28 % of the time.
+    at_most_one_failed(outcomes);
 }
 
 #[test]

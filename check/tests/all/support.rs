@@ -138,3 +138,27 @@ pub fn two_of_three(mut run: impl FnMut(u64) -> Result<(), String>) {
     }
     panic!("{} of 3 called wrong:\n{}", failed.len(), failed.join("\n"));
 }
+
+/// Fails if more than one of `outcomes` (a case, and its account if it failed) failed. A case
+/// fails by chance at most at the check's 1 % (a correct picture called wrong, or a mistake's
+/// picture not named first: none of 580 in the power table, under 0.5 % at 95 %), so `n` cases
+/// fail this by chance with probability at most n(n−1)/2 · 0.01²: 0.34 % for nine, whatever the
+/// seeds and streams. A change that breaks what they test fails them all.
+pub fn at_most_one_failed(outcomes: Vec<(String, Option<String>)>) {
+    let n = outcomes.len();
+    let failed: Vec<String> = outcomes
+        .into_iter()
+        .filter_map(|(case, f)| f.map(|f| format!("{case}: {f}")))
+        .collect();
+    assert!(
+        failed.len() <= 1,
+        "{} of {n} failed:\n{}",
+        failed.len(),
+        failed.join("\n")
+    );
+}
+
+/// `None` if the check names `name` first for `o` and does not call it a match, else an account.
+pub fn unless_named_first(o: &Outcome, name: &str) -> Option<String> {
+    (o.matches || first_mistake(o) != Some(name)).then(|| account(o))
+}
