@@ -94,27 +94,32 @@ fn the_same_seed_gives_the_same_bytes_on_1_2_or_7_threads() {
 #[test]
 fn antialiasing_converges_to_the_pixel_average_of_chapter_5() {
     // With many jittered samples a pixel tends to chapter 5's colour averaged over the pixel's
-    // area; where chapter 5's image is flat (away from edges) the two agree.
-    let s = RenderSettings::new(40, 20).jittered(400).seed(2);
+    // area. The average is taken at the centres of a 10 × 10 grid of sub-pixels, exact to about
+    // 0.011 here; chapter 5's own pixel corners would be off by up to 0.067 where the sphere
+    // meets the ground, a bias that failed about 6 % of seeds at the limit below.
+    let (w, h) = (40, 20);
+    let s = RenderSettings::new(w, h).jittered(400).seed(2);
     let aa = ch06_antialiasing::render_antialiased(&s).image;
-    let fine =
-        ch05_normals::render_normals(ch05_normals::Scene::World, &RenderSettings::new(400, 200))
-            .image;
+    let world = ch05_normals::world();
     let mut worst: f64 = 0.0;
-    for j in 0..20 {
-        for i in 0..40 {
+    for j in 0..h {
+        for i in 0..w {
             let mut mean = common::Color::ZERO;
             for dj in 0..10 {
                 for di in 0..10 {
-                    mean += fine.get(i * 10 + di, j * 10 + dj);
+                    let u = (f64::from(i) + (f64::from(di) + 0.5) / 10.0) / f64::from(w);
+                    let v = (f64::from(j) + (f64::from(dj) + 0.5) / 10.0) / f64::from(h);
+                    let ray = ch03_rays_background::get_ray(u, v);
+                    mean += ch05_normals::color(&ray, &world);
                 }
             }
-            let mean = mean / 100.0;
-            let d = aa.get(i, j) - mean;
+            let d = aa.get(i, j) - mean / 100.0;
             worst = worst.max(d.x.abs().max(d.y.abs()).max(d.z.abs()));
         }
     }
-    // 400 samples of a colour in [0, 1]: the standard error is at most 0.025, so 0.1 is 4 errors
-    // of the worst pixel; the 10 × 10 box average itself is exact to about 0.01.
+    // 400 samples of a colour in [0, 1]: the standard error is at most 0.025 (at an edge whose
+    // two sides differ by 0.6, 0.015), so 0.1 is 6 errors of the worst edge pixel past the
+    // grid's own error. Over 300 seeds the worst pixel was at most 0.071.
+    eprintln!("worst pixel differs by {worst:.4}");
     assert!(worst < 0.1, "worst pixel differs by {worst}");
 }

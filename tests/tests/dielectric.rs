@@ -160,7 +160,8 @@ fn reflected_fraction_is_the_reflect_probability() {
         (Reflectance::Exact, 70.0, false),
         (Reflectance::Exact, 40.0, true),
     ];
-    let level = sidak(0.01, cases.len() as u32);
+    // 0.01 % for the seven together: a right sampler fails this at any seed that rarely.
+    let level = sidak(1e-4, cases.len() as u32);
     for (reflectance, deg, leaving) in cases {
         let c = deg.to_radians().cos();
         let p = match (reflectance, leaving) {
@@ -180,6 +181,15 @@ fn reflected_fraction_is_the_reflect_probability() {
             "{reflectance:?} at {deg}° reflects {k} of {TRIALS}, expected p = {p}"
         );
     }
+    // Its power: the book's cosine leaving at 40°, near the critical angle, reflects far less
+    // than the exact equations say, and the test at that level sees it.
+    let c = 40f64.to_radians().cos();
+    let k = reflected_fraction(Reflectance::SchlickBook, 40.0, true, TRIALS);
+    let pv = binomial_p_value(k, TRIALS, fresnel(c, N, 1.0));
+    assert!(
+        pv < level,
+        "the book's cosine passed as exact: {k} of {TRIALS}"
+    );
     // Beyond the critical angle every bounce reflects.
     assert_eq!(
         reflected_fraction(Reflectance::SchlickBook, 50.0, true, 1000),

@@ -28,7 +28,9 @@ fn paths<S: Scattering + Sync>(spheres: &[Sphere<Material>], tracer: &Tracer<S>)
     let world: HittableList<Sphere<Material>> = spheres.iter().copied().collect();
     let camera = Camera::AXIS_ALIGNED;
     let out = Mutex::new(Vec::new());
-    let settings = RenderSettings::new(40, 20).jittered(16).seed(4);
+    // 64 a pixel: at albedo 1 some 33 paths go wrong, so the 10x margin below holds by about
+    // eight standard deviations at any seed (at 16, about 10 paths: a chance failure 0.4 %).
+    let settings = RenderSettings::new(40, 20).jittered(64).seed(4);
     let _ = render(&settings, |u, v, s| {
         let c = tracer.ray_color(&camera.get_ray(u, v), &world, s);
         out.lock().unwrap().push(c);

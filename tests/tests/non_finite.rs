@@ -8,26 +8,31 @@ use common::book::material::{Reflectance, fresnel, refract, schlick};
 use common::book::random::random_unit_vector;
 use common::plumbing::render::{RenderSettings, Rendered};
 use common::{HitRecord, Material, Ray, Vec3};
-use weekend_tests::scripted::Scripted;
+use weekend_tests::scripted::{Draw, Scripted};
 
 const N: Vec3 = Vec3::new(0.0, 0.0, 1.0);
 
 #[test]
 fn a_diffuse_offset_that_cancels_the_normal_gives_the_normal() {
     // On the sphere: ξ = (½, ½, ¼) is the point (0, 0, −½), pushed out to exactly −N.
-    let mut rng = Scripted::uniforms(&[0.5, 0.5, 0.25]);
+    let mut rng = Scripted::draws(&[Draw::Pair(0.5, 0.5), Draw::One(0.25)]);
     assert_eq!(Diffuse::Lambertian.direction(N, &mut rng), N);
     // In the ball: ξ_z = 2⁻⁵³ gives p_z = −1 + 2⁻⁵², so N + p is a hair above zero.
-    let mut rng = Scripted::uniforms(&[0.5, 0.5, 2f64.powi(-53)]);
+    let mut rng = Scripted::draws(&[Draw::Pair(0.5, 0.5), Draw::One(2f64.powi(-53))]);
     assert_eq!(Diffuse::InBall.direction(N, &mut rng), N);
 }
 
 #[test]
 fn an_in_ball_sample_of_zero_length_is_drawn_again() {
     // ξ = (½, ½, ½) is the centre of the ball, which has no direction; the next draw is used.
-    let mut rng = Scripted::uniforms(&[0.5, 0.5, 0.5, 0.75, 0.5, 0.5]);
+    let mut rng = Scripted::draws(&[
+        Draw::Pair(0.5, 0.5),
+        Draw::One(0.5),
+        Draw::Pair(0.75, 0.5),
+        Draw::One(0.5),
+    ]);
     let d = random_unit_vector(&mut rng);
-    assert_eq!((d, rng.drawn()), (Vec3::new(1.0, 0.0, 0.0), 6));
+    assert_eq!((d, rng.drawn()), (Vec3::new(1.0, 0.0, 0.0), 4));
 }
 
 #[test]

@@ -201,5 +201,14 @@ fn what_nothing_explains_is_said_honestly() {
     assert!(!o.matches && o.explained.is_empty(), "{}", account(&o));
     let lines = check::report::explanations(&o);
     assert!(lines[0].starts_with("unexplained: "), "{lines:?}");
-    assert!(check::report::verdict("f", &o).contains("this looks like chapter 9's scene"));
+    // The hint points away from chapter 8: to chapter 9's scene or to v4's Image 18, which
+    // draws nearly the same spheres. Which of the two is nearer at the coarse look is a matter
+    // of our noise (mean squared block differences 277 and 250 on one stream, the other way
+    // round on another), so either is said.
+    let verdict = check::report::verdict("f", &o);
+    assert!(
+        verdict.contains("this looks like chapter 9's scene")
+            || verdict.contains("this looks like v4's Image 18"),
+        "{verdict}"
+    );
 }

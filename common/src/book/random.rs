@@ -37,13 +37,24 @@ pub fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     // 53 bits fill an f64 mantissa exactly, so every value is equally likely and 1 never occurs.
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
+
+/// Two uniform numbers in [0, 1), 32 bits each from one draw: where the book calls
+/// `drand48()` twice in a row, as for a point in the pixel, the disk or the ball.
+#[inline]
+pub fn uniform_pair<R: Rng + ?Sized>(rng: &mut R) -> (f64, f64) {
+    // The book's numbers are floats, 24 bits; 32 lose nothing of them and halve the draws.
+    let bits = rng.next_u64();
+    let scale = 1.0 / (1u64 << 32) as f64;
+    ((bits >> 32) as f64 * scale, (bits & 0xFFFF_FFFF) as f64 * scale)
+}
 // ANCHOR_END: uniform
 
 // ANCHOR: in_unit_sphere
 /// A uniform point inside the unit ball, by rejection from the cube [-1, 1)³ as the book does.
 pub fn random_in_unit_sphere<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
     loop {
-        let p = 2.0 * Vec3::new(uniform(rng), uniform(rng), uniform(rng)) - Vec3::ONE;
+        let (x, y) = uniform_pair(rng);
+        let p = 2.0 * Vec3::new(x, y, uniform(rng)) - Vec3::ONE;
         if p.length_squared() < 1.0 {
             return p;
         }
@@ -55,7 +66,8 @@ pub fn random_in_unit_sphere<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
 /// A uniform point inside the unit disk in the z = 0 plane, by rejection from the square.
 pub fn random_in_unit_disk<R: Rng + ?Sized>(rng: &mut R) -> Vec3 {
     loop {
-        let p = 2.0 * Vec3::new(uniform(rng), uniform(rng), 0.0) - Vec3::new(1.0, 1.0, 0.0);
+        let (x, y) = uniform_pair(rng);
+        let p = 2.0 * Vec3::new(x, y, 0.0) - Vec3::new(1.0, 1.0, 0.0);
         if p.length_squared() < 1.0 {
             return p;
         }
@@ -110,6 +122,25 @@ mod tests {
         }
         // Mean 1/2, standard error about 0.0009 at this count: 5 errors is 0.0046.
         assert!((sum / 100_000.0 - 0.5).abs() < 0.0046);
+    }
+
+    #[test]
+    fn a_pair_is_the_two_halves_of_one_draw() {
+        let (mut a, mut b) = (pixel_rng(3, 5), pixel_rng(3, 5));
+        let bits = a.next_u64();
+        let (x, y) = uniform_pair(&mut b);
+        assert_eq!(x, f64::from((bits >> 32) as u32) / 4_294_967_296.0);
+        assert_eq!(y, f64::from(bits as u32) / 4_294_967_296.0);
+        // Both halves reach 0 and stay below 1.
+        let mut lo = (1.0f64, 1.0f64);
+        let mut hi = (0.0f64, 0.0f64);
+        for _ in 0..100_000 {
+            let (x, y) = uniform_pair(&mut b);
+            assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y));
+            lo = (lo.0.min(x), lo.1.min(y));
+            hi = (hi.0.max(x), hi.1.max(y));
+        }
+        assert!(lo.0 < 1e-4 && lo.1 < 1e-4 && hi.0 > 1.0 - 1e-4 && hi.1 > 1.0 - 1e-4);
     }
 
     #[test]

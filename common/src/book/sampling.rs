@@ -1,7 +1,7 @@
 //! Chapter 6: antialiasing. A pixel's colour is the average of many samples, each the colour
 //! seen through a random point inside the pixel, so edges blend instead of stepping.
 
-use crate::book::random::{PixelRng, uniform};
+use crate::book::random::{PixelRng, uniform_pair};
 use crate::book::vec3::Color;
 
 /// Where in a pixel its samples fall.
@@ -51,12 +51,13 @@ impl Sampling {
     pub fn offset(self, s: u32, rng: &mut PixelRng) -> (f64, f64) {
         match self {
             Sampling::PixelCorner => (0.0, 0.0),
-            Sampling::Jittered { .. } => (uniform(rng), uniform(rng)),
+            Sampling::Jittered { .. } => uniform_pair(rng),
             Sampling::Stratified { samples } => {
                 let (cols, rows) = Sampling::strata(samples);
+                let (du, dv) = uniform_pair(rng);
                 (
-                    (f64::from(s % cols) + uniform(rng)) / f64::from(cols),
-                    (f64::from(s / cols) + uniform(rng)) / f64::from(rows),
+                    (f64::from(s % cols) + du) / f64::from(cols),
+                    (f64::from(s / cols) + dv) / f64::from(rows),
                 )
             }
         }
