@@ -87,6 +87,9 @@ struct Measured {
     block_floor: f64,
     /// Mean linear colour of the bug minus the fix.
     bias: Color,
+    /// The standard error of `bias`, from the pixels' differences (each pixel draws its own
+    /// stream, so the pixels are independent).
+    bias_se: Color,
 }
 
 fn measure(bug: Bug) -> Measured {
@@ -120,6 +123,20 @@ fn measure(bug: Bug) -> Measured {
     let error = rmse(&b, gb, &f2, gf);
     let floor = rmse(&f, gf, &f2, gf);
     let bias = mean_color(&b) - mean_color(&f);
+    let n = b.pixels().len() as f64;
+    let spread = b
+        .pixels()
+        .iter()
+        .zip(f.pixels())
+        .fold(Color::ZERO, |s, (&x, &y)| {
+            let d = x - y - bias;
+            s + Color::new(d.x * d.x, d.y * d.y, d.z * d.z)
+        });
+    let bias_se = Color::new(
+        (spread.x / (n - 1.0) / n).sqrt(),
+        (spread.y / (n - 1.0) / n).sqrt(),
+        (spread.z / (n - 1.0) / n).sqrt(),
+    );
     let (bb, fb, f2b) = (downsample(&b, 10), downsample(&f, 10), downsample(&f2, 10));
     let block_error = rmse(&bb, gb, &f2b, gf);
     let block_floor = rmse(&fb, gf, &f2b, gf);
@@ -129,6 +146,7 @@ fn measure(bug: Bug) -> Measured {
         block_error,
         block_floor,
         bias,
+        bias_se,
     };
     eprintln!("{name:>18}: {}; the book is the {book_side}", m.figures());
     m
@@ -144,6 +162,7 @@ impl Measured {
             block_error,
             block_floor,
             bias,
+            ..
         } = self;
         format!(
             "RMSE {error:.4} (noise {floor:.4}); blocks {block_error:.4} (noise {block_floor:.4}); \
@@ -158,7 +177,7 @@ fn acne() {
     let m = measure(Bug::Acne);
     assert_eq!(
         m.figures(),
-        "RMSE 0.0412 (noise 0.0159); blocks 0.0337 (noise 0.0015); mean bug − fix (-0.0193, -0.0249, -0.0331)"
+        "RMSE 0.0419 (noise 0.0169); blocks 0.0345 (noise 0.0016); mean bug − fix (-0.0194, -0.0250, -0.0332)"
     );
     assert!(m.error > m.floor && m.bias.x < 0.0, "self-hits darken");
 }
@@ -168,7 +187,7 @@ fn no_gamma() {
     let m = measure(Bug::NoGamma);
     assert_eq!(
         m.figures(),
-        "RMSE 0.1837 (noise 0.0159); blocks 0.1833 (noise 0.0015); mean bug − fix (+0.0000, +0.0000, +0.0000)"
+        "RMSE 0.1840 (noise 0.0169); blocks 0.1836 (noise 0.0016); mean bug − fix (+0.0000, +0.0000, +0.0000)"
     );
     // The linear values are the same; only the file is darker (√c > c below 1).
     assert!(m.error > 10.0 * m.floor && m.bias == Color::ZERO);
@@ -179,7 +198,7 @@ fn cos3_diffuse() {
     let m = measure(Bug::Cos3Diffuse);
     assert_eq!(
         m.figures(),
-        "RMSE 0.0225 (noise 0.0168); blocks 0.0118 (noise 0.0017); mean bug − fix (-0.0056, -0.0035, -0.0002)"
+        "RMSE 0.0229 (noise 0.0176); blocks 0.0121 (noise 0.0015); mean bug − fix (-0.0054, -0.0033, -0.0000)"
     );
     assert!(m.block_error > m.block_floor);
     // The lobe crowds towards the normal; under this sky, whose blue is 1 everywhere while red
@@ -190,7 +209,14 @@ fn cos3_diffuse() {
         m.bias.x < 0.0 && (ratio - 5.0 / 3.0).abs() < 0.2,
         "ratio {ratio}"
     );
-    assert!(m.bias.z.abs() < m.bias.y.abs() / 10.0);
+    // Blue within its noise: a chance failure at 5 standard errors is 6e-7 at any seed.
+    assert!(
+        m.bias.z.abs() < 5.0 * m.bias_se.z && 5.0 * m.bias_se.z < m.bias.y.abs(),
+        "blue {:+.5} ± {:.5}, green {:+.5}",
+        m.bias.z,
+        m.bias_se.z,
+        m.bias.y
+    );
 }
 
 #[test]
@@ -198,7 +224,7 @@ fn fuzz_absorbed() {
     let m = measure(Bug::FuzzAbsorbed);
     assert_eq!(
         m.figures(),
-        "RMSE 0.0331 (noise 0.0262); blocks 0.0134 (noise 0.0026); mean bug − fix (-0.0112, -0.0096, -0.0027)"
+        "RMSE 0.0331 (noise 0.0254); blocks 0.0140 (noise 0.0022); mean bug − fix (-0.0110, -0.0096, -0.0025)"
     );
     assert!(m.block_error > m.block_floor);
     assert!(
@@ -212,7 +238,7 @@ fn glass_attenuation() {
     let m = measure(Bug::GlassAttenuation);
     assert_eq!(
         m.figures(),
-        "RMSE 0.1901 (noise 0.0323); blocks 0.1559 (noise 0.0037); mean bug − fix (+0.0000, +0.0000, -0.1110)"
+        "RMSE 0.1907 (noise 0.0327); blocks 0.1562 (noise 0.0026); mean bug − fix (+0.0000, +0.0000, -0.1104)"
     );
     assert!(m.error > m.floor && m.bias.z < 0.0 && m.bias.x == 0.0);
 }
@@ -222,7 +248,7 @@ fn never_reflects() {
     let m = measure(Bug::NeverReflects);
     assert_eq!(
         m.figures(),
-        "RMSE 0.1237 (noise 0.0323); blocks 0.0509 (noise 0.0037); mean bug − fix (-0.0202, -0.0262, -0.0164)"
+        "RMSE 0.1242 (noise 0.0327); blocks 0.0521 (noise 0.0026); mean bug − fix (-0.0201, -0.0262, -0.0161)"
     );
     assert!(
         m.error > m.floor && m.bias.x < 0.0,
@@ -235,7 +261,7 @@ fn leaving_schlick() {
     let m = measure(Bug::LeavingSchlick);
     assert_eq!(
         m.figures(),
-        "RMSE 0.0344 (noise 0.0338); blocks 0.0035 (noise 0.0032); mean bug − fix (+0.0006, +0.0006, +0.0009)"
+        "RMSE 0.0347 (noise 0.0340); blocks 0.0030 (noise 0.0031); mean bug − fix (+0.0004, +0.0004, +0.0000)"
     );
     // Only rays leaving glass near its critical angle differ: a small change, no more than the
     // noise at this count (`leaving_schlick_at_more_samples` shows it above).
@@ -247,7 +273,7 @@ fn defocus_from_centre() {
     let m = measure(Bug::DefocusFromCentre);
     assert_eq!(
         m.figures(),
-        "RMSE 0.1486 (noise 0.0310); blocks 0.1194 (noise 0.0036); mean bug − fix (+0.0060, +0.0118, -0.0108)"
+        "RMSE 0.1470 (noise 0.0325); blocks 0.1178 (noise 0.0026); mean bug − fix (+0.0061, +0.0118, -0.0112)"
     );
     assert!(m.error > m.floor && m.block_error > m.block_floor);
 }
@@ -269,6 +295,6 @@ fn leaving_schlick_at_more_samples() {
     assert!(error > floor && e > n);
     assert_eq!(
         figures,
-        "RMSE 0.0140 (noise 0.0080); blocks 0.0017 (noise 0.0007)"
+        "RMSE 0.0139 (noise 0.0082); blocks 0.0014 (noise 0.0008)"
     );
 }

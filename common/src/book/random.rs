@@ -45,7 +45,10 @@ pub fn uniform_pair<R: Rng + ?Sized>(rng: &mut R) -> (f64, f64) {
     // The book's numbers are floats, 24 bits; 32 lose nothing of them and halve the draws.
     let bits = rng.next_u64();
     let scale = 1.0 / (1u64 << 32) as f64;
-    ((bits >> 32) as f64 * scale, (bits & 0xFFFF_FFFF) as f64 * scale)
+    (
+        (bits >> 32) as f64 * scale,
+        (bits & 0xFFFF_FFFF) as f64 * scale,
+    )
 }
 // ANCHOR_END: uniform
 
@@ -134,7 +137,8 @@ mod tests {
         // Both halves reach 0 and stay below 1.
         let mut lo = (1.0f64, 1.0f64);
         let mut hi = (0.0f64, 0.0f64);
-        for _ in 0..100_000 {
+        // 200 000 pairs: each extreme stays out of reach with probability e^-20.
+        for _ in 0..200_000 {
             let (x, y) = uniform_pair(&mut b);
             assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y));
             lo = (lo.0.min(x), lo.1.min(y));

@@ -346,7 +346,7 @@ where
 }
 
 /// The statistics of a finished render, as its `wrote` line ends (see `cli::Job::write`):
-/// `1200x800, 10 spp, seed 0: 3.031 s, 25 246 183 rays, 8.33 Mrays/s`. Unsampled renders say
+/// `1200x800, 10 spp, seed 0: 1.257 s, 25 249 932 rays, 20.08 Mrays/s`. Unsampled renders say
 /// so instead of the samples and seed, renders that trace nothing leave out the rays, and the
 /// non-finite samples left out are counted only if there are any.
 #[must_use]
