@@ -77,16 +77,3 @@ pub fn round_nicely(n: f64) -> u32 {
     let magnitude = libm::pow(10.0, libm::log10(n).floor() - 1.0);
     ((n / magnitude).round() * magnitude) as u32
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn counts_are_rounded_as_people_say_them() {
-        assert_eq!(round_nicely(0.4), 1);
-        assert_eq!(round_nicely(7.4), 7);
-        assert_eq!(round_nicely(98.7), 99);
-        assert_eq!(round_nicely(1234.0), 1200);
-    }
-}

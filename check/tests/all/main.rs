@@ -7,6 +7,7 @@ mod cli;
 mod edition_programs;
 mod editions;
 mod fuzz;
+mod inner;
 mod jpeg;
 mod matches;
 mod mistakes;
