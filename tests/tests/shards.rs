@@ -40,6 +40,39 @@ fn channels(dir: &Path, name: &str) -> Vec<f64> {
 /// Shards that only measure the noise: independent of those under test (another seed).
 const NOISE_SHARDS: u32 = 16;
 
+/// How far `merged` is from `full`, a render of the merge's whole sample count at another
+/// seed, against the noise the 16 independent `noise` shards measure: (R, its standard error, z).
+///
+/// If the merge is right, it and the full render each have variance v/4 per channel (v: the
+/// variance of an N-sample mean), so their difference d has variance v/2. Per pixel, a = Σd²
+/// over its channels and b = Σv/2, with v estimated from the noise shards (another seed, so
+/// independent of d). R = Σa / Σb is then near 1 whatever the shape of the noise. Its standard
+/// error is taken under that hypothesis, √Σ(a − b)² / Σb (pixels independent; about 0.1 here,
+/// as the few edge pixels carry most of the noise): the ratio estimator's own residuals,
+/// a − R·b, shrink exactly when R comes out low, and put 5 of them below 1 about 0.15 % of
+/// seeds. z = Σd / √Σb is near-standard normal: no bias.
+fn agreement(merged: &[f64], full: &[f64], noise: &[Vec<f64>]) -> (f64, f64, f64) {
+    let k = noise.len() as f64;
+    let (mut a, mut b, mut sum_d) = (Vec::new(), Vec::new(), 0.0);
+    for (pixel, m3) in merged.chunks_exact(3).enumerate() {
+        let (mut a_i, mut b_i) = (0.0, 0.0);
+        for (ch, &m) in m3.iter().enumerate() {
+            let c = 3 * pixel + ch;
+            let mean = noise.iter().map(|s| s[c]).sum::<f64>() / k;
+            let v = noise.iter().map(|s| (s[c] - mean).powi(2)).sum::<f64>() / (k - 1.0);
+            let d = m - full[c];
+            a_i += d * d;
+            b_i += v / 2.0;
+            sum_d += d;
+        }
+        a.push(a_i);
+        b.push(b_i);
+    }
+    let (sum_a, sum_b) = (a.iter().sum::<f64>(), b.iter().sum::<f64>());
+    let resid: f64 = a.iter().zip(&b).map(|(a, b)| (a - b).powi(2)).sum();
+    (sum_a / sum_b, resid.sqrt() / sum_b, sum_d / sum_b.sqrt())
+}
+
 #[test]
 fn four_shards_of_n_match_one_render_of_4n() {
     let dir = tempfile::tempdir().unwrap();
@@ -65,45 +98,23 @@ fn four_shards_of_n_match_one_render_of_4n() {
         .map(|k| channels(d, &format!("noise{k}.pfm")))
         .collect();
     let (merged, full) = (channels(d, "m.pfm"), channels(d, "full.pfm"));
-    // The statistic. If the merge is right, it and the 4N render each have variance v/4 per
-    // channel (v: the variance of an N-sample mean), so their difference d has variance v/2.
-    // Per pixel, a = Σd² over its channels and b = Σv/2, with v estimated from the 16 noise
-    // shards (another seed, so independent of d). R = Σa / Σb over the image is then near 1
-    // whatever the shape of the noise, with the ratio estimator's standard error
-    // √Σ(a − R·b)² / Σb (pixels independent; about 0.11 here, as the few edge pixels carry
-    // most of the noise). R must lie within 5 standard errors of 1: shards sharing one stream
-    // would give 2.5. And z = Σd / √Σb, near-standard normal, must lie within ±5: no bias.
-    // (The merge being exactly the mean of the 4 shards is asserted channel by channel.)
-    let k = f64::from(NOISE_SHARDS);
-    let (mut a, mut b, mut sum_d) = (Vec::new(), Vec::new(), 0.0);
-    for (pixel, m3) in merged.chunks_exact(3).enumerate() {
-        let (mut a_i, mut b_i) = (0.0, 0.0);
-        for (ch, &m) in m3.iter().enumerate() {
-            let c = 3 * pixel + ch;
-            let mean4 = shards.iter().map(|s| s[c]).sum::<f64>() / 4.0;
-            // Equal sample counts: the merge is the plain mean, to f32 rounding.
-            assert!(
-                (m - mean4).abs() <= 1e-6 * mean4.abs().max(1.0),
-                "channel {c}"
-            );
-            let mean = noise.iter().map(|s| s[c]).sum::<f64>() / k;
-            let v = noise.iter().map(|s| (s[c] - mean).powi(2)).sum::<f64>() / (k - 1.0);
-            let d = m - full[c];
-            a_i += d * d;
-            b_i += v / 2.0;
-            sum_d += d;
-        }
-        a.push(a_i);
-        b.push(b_i);
+    // Equal sample counts: the merge is the plain mean of the shards, to f32 rounding.
+    for (c, &m) in merged.iter().enumerate() {
+        let mean4 = shards.iter().map(|s| s[c]).sum::<f64>() / 4.0;
+        assert!(
+            (m - mean4).abs() <= 1e-6 * mean4.abs().max(1.0),
+            "channel {c}"
+        );
     }
-    let (sum_a, sum_b) = (a.iter().sum::<f64>(), b.iter().sum::<f64>());
-    let ratio = sum_a / sum_b;
-    let resid: f64 = a.iter().zip(&b).map(|(a, b)| (a - ratio * b).powi(2)).sum();
-    let se = resid.sqrt() / sum_b;
-    let z = sum_d / sum_b.sqrt();
+    let (ratio, se, z) = agreement(&merged, &full, &noise);
     eprintln!("R = {ratio:.4} ± {se:.4} (expected 1), z = {z:.3}");
     assert!((ratio - 1.0).abs() < 5.0 * se, "R = {ratio}, se {se}");
     assert!(z.abs() < 5.0, "z = {z}");
+    // Its power: four shards drawing one stream merge to one shard's noise, R about 2.5, some
+    // 15 of the test's standard errors past 1.
+    let (shared, _, _) = agreement(&shards[0], &full, &noise);
+    eprintln!("one stream four times: R = {shared:.4}");
+    assert!(shared - 1.0 > 5.0 * se, "R = {shared}, se {se}");
     let record = std::fs::read_to_string(d.join("m.pfm.meta")).unwrap();
     assert!(
         record.contains(&format!("\nsamples: {}\n", 4 * N)),
