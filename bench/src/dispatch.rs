@@ -204,7 +204,7 @@ where
 {
     let camera = ch12_cover::camera(f64::from(settings.width) / f64::from(settings.height));
     render(settings, |u, v, sampler| {
-        let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
+        let ray = camera.get_ray_from_lens(u, v, sampler.lens_point());
         ray_color_plain(&ray, world, MAX_DEPTH, sampler)
     })
 }

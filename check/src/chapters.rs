@@ -455,7 +455,6 @@ impl SceneSampler {
             };
             return later.color(u, v, sampler);
         }
-        let rng = &mut sampler.rng;
         let ray = || self.camera.get_ray(u, v);
         match self.scene {
             Scene::Ch01 => {
@@ -491,10 +490,11 @@ impl SceneSampler {
             }
             _ => {
                 let ray = if self.scene.has_lens() {
-                    self.variant.exhibit.ray(&self.camera, u, v, rng)
+                    self.variant.exhibit.ray(&self.camera, u, v, sampler)
                 } else {
                     ray()
                 };
+                let rng = &mut sampler.rng;
                 let depth = if self.scene == Scene::Ch07 {
                     ch07_diffuse::MAX_BOUNCES
                 } else {

@@ -75,6 +75,15 @@ const CASES: &[Case] = &[
         &["--samples 16777217: ", SAMPLES],
     ),
     case(CH6, &["--seed", "abc"], true, &["--seed abc: ", SEED]),
+    case(
+        CH6,
+        &["--sampler", "halton"],
+        true,
+        &[
+            "--sampler halton: ",
+            "expected one of random, stratified, sobol",
+        ],
+    ),
     case(CH6, &["--seed", "-1"], true, &["--seed -1: ", SEED]),
     case(
         CH6,

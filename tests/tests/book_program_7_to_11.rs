@@ -14,7 +14,7 @@ use common::book::diffuse::Diffuse;
 use common::book::hittable::HittableList;
 use common::book::image::Image;
 use common::book::material::Material;
-use common::book::sampling::Sampler;
+use common::book::sampling::{Sampler, Sampling};
 use common::book::sphere::Sphere;
 use common::book::trace::{MAX_DEPTH, Tracer, ray_color};
 use common::book::vec3::Color;
@@ -108,7 +108,15 @@ fn ours<F>(chapter: &Image, sample: F) -> Moments
 where
     F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
 {
-    let squares = render(&settings(), |u, v, s| {
+    ours_with(chapter, sample, &settings())
+}
+
+/// [`ours`] with the chapter rendered at `settings` (the test's size and samples).
+fn ours_with<F>(chapter: &Image, sample: F, settings: &RenderSettings) -> Moments
+where
+    F: Fn(f64, f64, &mut Sampler) -> Color + Sync,
+{
+    let squares = render(settings, |u, v, s| {
         let c = sample(u, v, s);
         c.mul_elem(c)
     })
@@ -158,7 +166,7 @@ fn through_lens<'a>(
     world: &'a World,
 ) -> impl Fn(f64, f64, &mut Sampler) -> Color + Sync + 'a {
     move |u, v, s| {
-        let ray = camera.get_ray_through_lens(u, v, &mut s.rng);
+        let ray = camera.get_ray_from_lens(u, v, s.lens_point());
         ray_color(&ray, world, MAX_DEPTH, s)
     }
 }
@@ -327,5 +335,67 @@ fn the_comparison_is_sensitive() {
     assert!(
         max > threshold,
         "another layout passes for the book's cover: |z| {max:.2}"
+    );
+}
+
+/// Chapter 9's glass and chapter 11's lens, rendered with `sampling` by the chapters (as
+/// `--sampler` asks) and checked to be the test's own sampling.
+fn spread_scene(scene: &str, sampling: Sampling) -> Moments {
+    let mut s = settings();
+    s.sampling = sampling;
+    let aspect = f64::from(WIDTH) / f64::from(HEIGHT);
+    let world = ch09_dielectric::world();
+    if scene == "9" {
+        let sample = pinhole(Camera::AXIS_ALIGNED, &world);
+        let chapter = ch09_dielectric::render_dielectric(&s, None).image;
+        assert_eq!(render(&s, &sample).image, chapter, "ch09 with {sampling:?}");
+        ours_with(&chapter, sample, &s)
+    } else {
+        let sample = through_lens(ch11_defocus::camera(aspect), &world);
+        let chapter = ch11_defocus::render_defocus(&s, None).image;
+        assert_eq!(render(&s, &sample).image, chapter, "ch11 with {sampling:?}");
+        ours_with(&chapter, sample, &s)
+    }
+}
+
+#[test]
+fn the_spread_samplers_converge_to_the_books_program() {
+    // `--sampler stratified` and `sobol` move where a pixel's points and its lens points fall,
+    // not what a pixel averages: the glass and the lens converge to the book's program as the
+    // book's sampling does. Their samples are not independent, so a pixel's sample variance
+    // overstates its mean's error: the largest |z| is held to the limit, mean z² is not.
+    let cases = [("9", 0), ("11", 0), ("9", 1), ("11", 1)];
+    let threshold = sidak_threshold(cases.len() * (WIDTH * HEIGHT * 3) as usize, FAMILY_ALPHA);
+    for (scene, k) in cases {
+        let sampling = [
+            Sampling::Stratified { samples: SAMPLES },
+            Sampling::Sobol { samples: SAMPLES },
+        ][k];
+        let (max, mean_square) = agreement(&spread_scene(scene, sampling), scene);
+        eprintln!("scene {scene} {sampling:?}: largest |z| {max:.2}, mean z² {mean_square:.3}");
+        assert!(
+            max < threshold,
+            "scene {scene} with {sampling:?}: |z| {max:.2}"
+        );
+    }
+    // Its power, against the mistake a spread sampler invites: the lens point made from the
+    // pixel point's own numbers (here the book's random ones, as their fractions of a pixel),
+    // so that where in the pixel a ray starts decides where on the lens it leaves.
+    let world = ch09_dielectric::world();
+    let camera = ch11_defocus::camera(f64::from(WIDTH) / f64::from(HEIGHT));
+    let reused = |u: f64, v: f64, s: &mut Sampler| {
+        let (du, dv) = (
+            (u * f64::from(WIDTH)).fract(),
+            (v * f64::from(HEIGHT)).fract(),
+        );
+        let disk = common::book::points::concentric_disk(du, dv);
+        ray_color(&camera.get_ray_from_lens(u, v, disk), &world, MAX_DEPTH, s)
+    };
+    let chapter = render(&settings(), reused).image;
+    let (max, _) = agreement(&ours(&chapter, reused), "11");
+    eprintln!("chapter 11, the lens point the pixel point's numbers: largest |z| {max:.2}");
+    assert!(
+        max > threshold,
+        "a lens reusing the pixel's numbers passes: |z| {max:.2}"
     );
 }

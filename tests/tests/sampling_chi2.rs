@@ -2,7 +2,7 @@
 //! equal-solid-angle (or equal-area, equal-volume) cells, expected counts integrated exactly per
 //! cell, sparse cells pooled.
 //!
-//! The level is the file's, not one test's: a right sampler fails any of the eleven χ² tests
+//! The level is the file's, not one test's: a right sampler fails any of the fifteen χ² tests
 //! below with probability at most [`FAMILY`] (0.1 %, Šidák across them), at any seed and so
 //! under any change of random streams. Each test draws 500 000 samples, enough at that level to
 //! reject a sampler that loses a tenth of one octant at every seed
@@ -15,15 +15,16 @@ use common::book::diffuse::Diffuse;
 use common::book::random::{
     PixelRng, pixel_rng, random_in_unit_disk, random_in_unit_sphere, random_unit_vector, uniform,
 };
+use common::book::sampling::{Sampler, Sampling};
 use std::f64::consts::PI;
 use weekend_tests::bins::{SphereBins, mass};
 use weekend_tests::stats::{Chi2, chi2_test, ks_uniform, sidak};
 
 /// The chance that a right sampler fails any of this file's short χ² tests, whatever the seed.
 const FAMILY: f64 = 0.001;
-/// The short χ² tests: unit vector, ball, disk, and four normals each for the exact Lambertian
-/// and the in-ball bounce against its own density.
-const CHI2_TESTS: u32 = 11;
+/// The short χ² tests: unit vector, ball, disk, four normals each for the exact Lambertian
+/// and the in-ball bounce against its own density, and the spread samplers' four.
+const CHI2_TESTS: u32 = 15;
 const N_MU: usize = 21;
 const N_PHI: usize = 40;
 const SAMPLES: u64 = 500_000;
@@ -103,12 +104,19 @@ fn ball_chi2(n: u64) -> Chi2 {
 /// The unit disk in cells of equal area: 10 rings of equal r² times 24 sectors. A point off the
 /// z = 0 plane lands in an extra cell that expects nothing.
 fn disk_chi2(n: u64) -> Chi2 {
+    let mut rng = rng(3);
+    disk_cells_chi2((0..n).map(|_| random_in_unit_disk(&mut rng)))
+}
+
+/// χ² of `points` against the uniform law on the unit disk (z = 0), in cells of equal area:
+/// 10 rings of equal r² times 24 sectors. A point off the disk lands in an extra cell that
+/// expects nothing.
+fn disk_cells_chi2(points: impl Iterator<Item = Vec3>) -> Chi2 {
     const RINGS: usize = 10;
     const SECTORS: usize = 24;
-    let mut rng = rng(3);
     let mut counts = vec![0u64; RINGS * SECTORS + 1];
-    for _ in 0..n {
-        let p = random_in_unit_disk(&mut rng);
+    let mut n = 0u64;
+    for p in points {
         let r2 = p.length_squared();
         let cell = if p.z != 0.0 || r2 >= 1.0 {
             RINGS * SECTORS
@@ -119,10 +127,24 @@ fn disk_chi2(n: u64) -> Chi2 {
             ring * SECTORS + sector
         };
         counts[cell] += 1;
+        n += 1;
     }
     let mut expected = vec![n as f64 / (RINGS * SECTORS) as f64; RINGS * SECTORS];
     expected.push(0.0);
     chi2_test(&counts, &expected)
+}
+
+/// χ² of `points` against the uniform law on [0, 1)², in 16 × 16 cells.
+fn square_cells_chi2(points: impl Iterator<Item = (f64, f64)>) -> Chi2 {
+    const SIDE: usize = 16;
+    let mut counts = vec![0u64; SIDE * SIDE];
+    let mut n = 0u64;
+    for (x, y) in points {
+        let cell = |t: f64| ((t * SIDE as f64) as usize).min(SIDE - 1);
+        counts[cell(y) * SIDE + cell(x)] += 1;
+        n += 1;
+    }
+    chi2_test(&counts, &vec![n as f64 / (SIDE * SIDE) as f64; SIDE * SIDE])
 }
 
 fn assert_fits(what: &str, r: &Chi2, level: f64) {
@@ -193,6 +215,60 @@ fn octant_loss_chi2(seed: u64, loss: f64, n: u64) -> Chi2 {
         bins.add(d);
     }
     chi2_test(&bins.counts, &bins.expected(mass::uniform))
+}
+
+/// Pixels the spread samplers' tests draw, each scrambling its own points.
+const PIXELS: u64 = 50_000;
+/// Samples a pixel in those tests, and the one whose points are tested.
+const SPREAD: u32 = 16;
+const TESTED: u32 = 5;
+
+/// The pixel offset and the lens point of sample [`TESTED`] of [`SPREAD`] in each of
+/// [`PIXELS`] pixels, every pixel its own generator (or, if `shared`, all one pixel's).
+fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3)> {
+    (0..PIXELS)
+        .map(|k| {
+            let mut sampler = Sampler::new(pixel_rng(SEED, if shared { 0 } else { k }));
+            let mut tested = None;
+            for s in 0..SPREAD {
+                let offset = sampling.offset(s, &mut sampler);
+                let lens = sampler.lens_point();
+                if s == TESTED {
+                    tested = Some((offset, lens));
+                }
+            }
+            tested.expect("drawn")
+        })
+        .collect()
+}
+
+#[test]
+fn spread_samplers_are_uniform_over_their_scramblings() {
+    // A pixel's spread points are too even to fail a χ² test of their own: what must be
+    // uniform is one sample's point over the pixels' independent scramblings. Sobol's point,
+    // and either sampler's lens point, over the pixel and the disk; a stratified sample's
+    // point within its own cell of the 4 × 4 strata.
+    let (sobol, strata) = (
+        spread_points(Sampling::Sobol { samples: SPREAD }, false),
+        spread_points(Sampling::Stratified { samples: SPREAD }, false),
+    );
+    let (col, row) = (f64::from(TESTED % 4), f64::from(TESTED / 4));
+    let within = |(x, y): (f64, f64)| (4.0 * x - col, 4.0 * y - row);
+    for (what, r) in [
+        ("Sobol pixel", square_cells_chi2(sobol.iter().map(|p| p.0))),
+        ("Sobol lens", disk_cells_chi2(sobol.iter().map(|p| p.1))),
+        (
+            "strata pixel",
+            square_cells_chi2(strata.iter().map(|p| within(p.0))),
+        ),
+        ("strata lens", disk_cells_chi2(strata.iter().map(|p| p.1))),
+    ] {
+        assert_fits(what, &r, level());
+    }
+    // Its power: every pixel scrambling alike is one point set, rejected at once.
+    let alike = spread_points(Sampling::Sobol { samples: SPREAD }, true);
+    let r = square_cells_chi2(alike.iter().map(|p| p.0));
+    assert!(r.p_value < level(), "one scrambling passed: {r:?}");
 }
 
 /// The seeds the power test draws its wrong sampler at.

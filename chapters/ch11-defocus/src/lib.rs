@@ -46,7 +46,7 @@ where
 {
     // ANCHOR: sample
     render(settings, |u, v, sampler| {
-        let ray = lens.ray(camera, u, v, &mut sampler.rng);
+        let ray = lens.ray(camera, u, v, sampler);
         tracer.ray_color(&ray, world, sampler)
     })
     // ANCHOR_END: sample

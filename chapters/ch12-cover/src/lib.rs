@@ -103,7 +103,7 @@ where
 {
     // ANCHOR: sample
     |u, v, sampler| {
-        let ray = camera.get_ray_through_lens(u, v, &mut sampler.rng);
+        let ray = camera.get_ray_from_lens(u, v, sampler.lens_point());
         Tracer::BOOK.ray_color(&ray, world, sampler)
     }
     // ANCHOR_END: sample

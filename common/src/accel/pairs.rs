@@ -182,11 +182,11 @@ impl<'a> Pairs<'a> {
         let met = self.tiles.of(pixel.i, j);
         let (nx, ny) = (f64::from(self.size.0), f64::from(self.size.1));
         loop {
-            let (du, dv) = self.sampling.offset(pixel.sample, &mut pixel.sampler.rng);
+            let (du, dv) = self.sampling.offset(pixel.sample, &mut pixel.sampler);
             let (u, v) = ((f64::from(pixel.i) + du) / nx, (f64::from(j) + dv) / ny);
             pixel.ray = self
                 .camera
-                .get_ray_through_lens(u, v, &mut pixel.sampler.rng);
+                .get_ray_from_lens(u, v, pixel.sampler.lens_point());
             pixel.throughput = Color::ONE;
             pixel.depth = 0;
             let Some(met) = met else {

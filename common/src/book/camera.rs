@@ -1,8 +1,9 @@
 //! Chapter 6: the camera, which turns a point on the image plane into a ray (chapter 3 fixes the
 //! view it starts from, chapter 6 gives it a name, chapter 10 aims it and chapter 11 adds a lens).
 
-use crate::book::random::{PixelRng, Rng, random_in_unit_disk};
+use crate::book::random::{Rng, random_in_unit_disk};
 use crate::book::ray::Ray;
+use crate::book::sampling::Sampler;
 use crate::book::vec3::{Point3, Vec3};
 
 /// A camera: rays pass through the image rectangle spanned by `horizontal` and `vertical` from
@@ -151,18 +152,34 @@ impl Camera {
 /// How a camera ray leaves the camera (chapter 11): the book's is [`ThinLens`]; the bug
 /// museum supplies a mistaken one beside its fix.
 pub trait Lens {
-    /// The ray through the image point (s, t) of `camera`.
-    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray;
+    /// The ray through the image point (s, t) of `camera`, its lens point from `sampler`.
+    fn ray(&self, camera: &Camera, s: f64, t: f64, sampler: &mut Sampler) -> Ray;
 }
 
-/// The book's thin lens: [`Camera::get_ray_through_lens`].
+/// The book's thin lens: [`Camera::get_ray_through_lens`], the lens point the sampler's.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ThinLens;
 
 impl Lens for ThinLens {
     #[inline]
-    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray {
-        camera.get_ray_through_lens(s, t, rng)
+    fn ray(&self, camera: &Camera, s: f64, t: f64, sampler: &mut Sampler) -> Ray {
+        camera.get_ray_from_lens(s, t, sampler.lens_point())
+    }
+}
+
+impl Camera {
+    /// The ray through (s, t) from the lens point `disk`, a point of the unit disk: the book's
+    /// [`Camera::get_ray_through_lens`] with the point given, for the samplers beyond the book
+    /// (for the book's, [`Sampler::lens_point`] draws it as the book does).
+    #[inline]
+    #[must_use]
+    pub fn get_ray_from_lens(&self, s: f64, t: f64, disk: Vec3) -> Ray {
+        let rd = self.lens_radius * disk;
+        let offset = self.u * rd.x + self.v * rd.y;
+        Ray::new(
+            self.origin + offset,
+            self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin - offset,
+        )
     }
 }
 

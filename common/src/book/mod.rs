@@ -9,6 +9,7 @@ pub mod drand48;
 pub mod hittable;
 pub mod image;
 pub mod material;
+pub mod points;
 pub mod random;
 pub mod ray;
 pub mod sampling;

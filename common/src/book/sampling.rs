@@ -1,8 +1,10 @@
 //! Chapter 6: antialiasing. A pixel's colour is the average of many samples, each the colour
 //! seen through a random point inside the pixel, so edges blend instead of stepping.
 
-use crate::book::random::{PixelRng, uniform_pair};
-use crate::book::vec3::Color;
+use crate::book::points::{Shuffle, concentric_disk, fraction, owen_scramble, sobol_2d};
+use crate::book::random::{PixelRng, random_in_unit_disk, uniform_pair};
+use crate::book::vec3::{Color, Vec3};
+use rand::Rng;
 
 /// Where in a pixel its samples fall.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -20,6 +22,12 @@ pub enum Sampling {
         /// Samples per pixel.
         samples: u32,
     },
+    /// Beyond the book: `samples` Owen-scrambled Sobol points, each pixel scrambling its own
+    /// ([`crate::book::points`]).
+    Sobol {
+        /// Samples per pixel.
+        samples: u32,
+    },
 }
 
 impl Sampling {
@@ -28,7 +36,9 @@ impl Sampling {
     pub fn samples(self) -> u32 {
         match self {
             Sampling::PixelCorner => 1,
-            Sampling::Jittered { samples } | Sampling::Stratified { samples } => samples,
+            Sampling::Jittered { samples }
+            | Sampling::Stratified { samples }
+            | Sampling::Sobol { samples } => samples,
         }
     }
 
@@ -48,18 +58,12 @@ impl Sampling {
 impl Sampling {
     /// Where sample `s` of a pixel falls, as (du, dv) from its lower-left corner, each in [0, 1).
     #[inline]
-    pub fn offset(self, s: u32, rng: &mut PixelRng) -> (f64, f64) {
+    pub fn offset(self, s: u32, sampler: &mut Sampler) -> (f64, f64) {
         match self {
             Sampling::PixelCorner => (0.0, 0.0),
-            Sampling::Jittered { .. } => uniform_pair(rng),
-            Sampling::Stratified { samples } => {
-                let (cols, rows) = Sampling::strata(samples);
-                let (du, dv) = uniform_pair(rng);
-                (
-                    (f64::from(s % cols) + du) / f64::from(cols),
-                    (f64::from(s / cols) + dv) / f64::from(rows),
-                )
-            }
+            Sampling::Jittered { .. } => uniform_pair(&mut sampler.rng),
+            // Beyond the book: points spread more evenly, and the lens's to match.
+            Sampling::Stratified { .. } | Sampling::Sobol { .. } => sampler.spread(self, s),
         }
     }
 }
@@ -71,13 +75,105 @@ pub struct Sampler {
     /// The pixel's own generator.
     pub rng: PixelRng,
     rays: u64,
+    /// Beyond the book: the spread sampling of this pixel's current sample, if it has one.
+    spread: Option<Spread>,
+}
+
+/// A sample of a pixel that spreads its points ([`Sampling::Stratified`] or
+/// [`Sampling::Sobol`]): which sample it is, and the pixel's scrambles.
+#[derive(Clone, Copy, Debug)]
+struct Spread {
+    sampling: Sampling,
+    sample: u32,
+    /// The pixel point's two scrambles, then the lens's two.
+    seeds: [u32; 4],
+    /// Which lens point each sample takes.
+    shuffle: Shuffle,
 }
 
 impl Sampler {
     /// A sampler drawing from `rng`, with no rays traced yet.
     #[must_use]
     pub fn new(rng: PixelRng) -> Sampler {
-        Sampler { rng, rays: 0 }
+        Sampler {
+            rng,
+            rays: 0,
+            spread: None,
+        }
+    }
+
+    /// Beyond the book: where sample `s` of the pixel falls when `sampling` spreads the points;
+    /// the pixel's first sample draws its scrambles.
+    fn spread(&mut self, sampling: Sampling, s: u32) -> (f64, f64) {
+        if s == 0 || self.spread.is_none() {
+            let (a, b, c) = (
+                self.rng.next_u64(),
+                self.rng.next_u64(),
+                self.rng.next_u64(),
+            );
+            let seeds = [a as u32, (a >> 32) as u32, b as u32, (b >> 32) as u32];
+            self.spread = Some(Spread {
+                sampling,
+                sample: 0,
+                seeds,
+                shuffle: Shuffle::new(c as u32),
+            });
+        }
+        let spread = self.spread.as_mut().expect("set above");
+        spread.sample = s;
+        let seeds = spread.seeds;
+        match sampling {
+            Sampling::Sobol { .. } => {
+                let (x, y) = sobol_2d(s);
+                (
+                    fraction(owen_scramble(x, seeds[0])),
+                    fraction(owen_scramble(y, seeds[1])),
+                )
+            }
+            _ => {
+                let (cols, rows) = Sampling::strata(sampling.samples());
+                let (du, dv) = uniform_pair(&mut self.rng);
+                (
+                    (f64::from(s % cols) + du) / f64::from(cols),
+                    (f64::from(s / cols) + dv) / f64::from(rows),
+                )
+            }
+        }
+    }
+
+    /// A point of the unit disk (z = 0) for the lens: the book's uniform random one, or, where
+    /// the sampling spreads its points, one of the pixel's spread lens points, shuffled so that
+    /// a pixel point and a lens point do not always pair alike.
+    pub fn lens_point(&mut self) -> Vec3 {
+        let Some(Spread {
+            sampling,
+            sample,
+            seeds,
+            shuffle,
+        }) = self.spread
+        else {
+            return random_in_unit_disk(&mut self.rng);
+        };
+        let n = sampling.samples();
+        let k = shuffle.apply(sample, n);
+        let (u, v) = match sampling {
+            Sampling::Sobol { .. } => {
+                let (x, y) = sobol_2d(k);
+                (
+                    fraction(owen_scramble(x, seeds[2])),
+                    fraction(owen_scramble(y, seeds[3])),
+                )
+            }
+            _ => {
+                let (cols, rows) = Sampling::strata(n);
+                let (du, dv) = uniform_pair(&mut self.rng);
+                (
+                    (f64::from(k % cols) + du) / f64::from(cols),
+                    (f64::from(k / cols) + dv) / f64::from(rows),
+                )
+            }
+        };
+        concentric_disk(u, v)
     }
 
     /// Counts one traced ray, for the statistics line.
@@ -155,7 +251,7 @@ where
     let (nx, ny) = (f64::from(size.0), f64::from(size.1));
     let mut mean = Mean::default();
     for s in 0..sampling.samples() {
-        let (du, dv) = sampling.offset(s, &mut sampler.rng);
+        let (du, dv) = sampling.offset(s, sampler);
         mean.add(sample(
             (f64::from(i) + du) / nx,
             (f64::from(j) + dv) / ny,

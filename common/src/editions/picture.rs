@@ -172,7 +172,7 @@ impl StageSampler {
             }
             (Picture::Traced(_), spheres) => {
                 let ray = if self.camera.lens_radius > 0.0 {
-                    self.camera.get_ray_through_lens(s, t, &mut sampler.rng)
+                    self.camera.get_ray_from_lens(s, t, sampler.lens_point())
                 } else {
                     ray()
                 };

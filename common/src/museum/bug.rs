@@ -11,6 +11,7 @@ use crate::book::image::Gamma;
 use crate::book::material::{Material, Reflectance, Scatter, dielectric_sides, refract};
 use crate::book::random::{PixelRng, Rng};
 use crate::book::ray::Ray;
+use crate::book::sampling::Sampler;
 use crate::book::trace::{Scattering, Tracer};
 use crate::book::vec3::Color;
 
@@ -258,10 +259,10 @@ pub fn showing(exhibit: Option<Exhibit>) -> Tracer<Option<Exhibit>> {
 /// The book's thin lens, or an exhibit's mistake or fix of it.
 impl Lens for Option<Exhibit> {
     #[inline]
-    fn ray(&self, camera: &Camera, s: f64, t: f64, rng: &mut PixelRng) -> Ray {
+    fn ray(&self, camera: &Camera, s: f64, t: f64, sampler: &mut Sampler) -> Ray {
         match self {
-            Some(e) => e.camera_ray(camera, s, t, rng),
-            None => camera.get_ray_through_lens(s, t, rng),
+            Some(e) => e.camera_ray(camera, s, t, &mut sampler.rng),
+            None => camera.get_ray_from_lens(s, t, sampler.lens_point()),
         }
     }
 }

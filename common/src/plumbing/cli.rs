@@ -67,6 +67,35 @@ pub struct NoiseArgs<const S: u32> {
     /// Render shard K of N (e.g. 3/8) to a .pfm with its own random stream; `merge` averages them.
     #[arg(long, value_name = "K/N", value_parser = Shard::parse, allow_negative_numbers = true)]
     pub shard: Option<Shard>,
+    /// Where a pixel's samples and its lens points fall: the book's independent random points,
+    /// or (beyond the book) jittered strata, or Owen-scrambled Sobol points [default: random].
+    // Not a clap default: a flag left out is not recorded in a shard's command.
+    #[arg(long, value_enum)]
+    pub sampler: Option<SamplerArg>,
+}
+
+/// The `--sampler` choices.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SamplerArg {
+    /// Independent uniform points, as the book draws them.
+    #[default]
+    Random,
+    /// One jittered point in each cell of a grid over the pixel, and over the lens.
+    Stratified,
+    /// Owen-scrambled Sobol points, each pixel scrambling its own.
+    Sobol,
+}
+
+impl SamplerArg {
+    /// The sampling for `samples` a pixel.
+    #[must_use]
+    pub fn sampling(self, samples: u32) -> Sampling {
+        match self {
+            SamplerArg::Random => Sampling::Jittered { samples },
+            SamplerArg::Stratified => Sampling::Stratified { samples },
+            SamplerArg::Sobol => Sampling::Sobol { samples },
+        }
+    }
 }
 
 /// A parser of whole numbers from `lo` to `hi`, refusing anything else in the words every range
@@ -244,7 +273,7 @@ pub fn paint(line: &str) -> String {
 }
 
 /// The flags only chapters that sample take.
-const SAMPLING: [&str; 4] = ["--samples", "-s", "--seed", "--shard"];
+const SAMPLING: [&str; 5] = ["--samples", "-s", "--seed", "--shard", "--sampler"];
 
 /// A clap error as one line in the pattern of every refusal, `error: --flag VALUE: what is
 /// allowed`, with a hint where the mistake is a common one.
@@ -292,7 +321,7 @@ fn one_line(cmd: &Command, e: &clap::Error) -> String {
         }
         ErrorKind::UnknownArgument if SAMPLING.contains(&flag.as_str()) => format!(
             "{flag}: this chapter does not sample (it takes one at each pixel's corner); \
-             --samples, --seed and --shard are for chapters 6 to 12"
+             --samples, --seed, --shard and --sampler are for chapters 6 to 12"
         ),
         ErrorKind::UnknownArgument if !flag.starts_with('-') => {
             let is_image = Path::new(&flag)
@@ -533,13 +562,13 @@ impl<const W: u32, const H: u32> ImageArgs<W, H> {
 
 impl<const W: u32, const H: u32, const S: u32> RenderArgs<W, H, S> {
     /// The job these flags ask for, at the chapter's size and samples per pixel unless a flag
-    /// says otherwise: jittered samples from `--seed`'s stream (or the shard's).
+    /// says otherwise: `--sampler`'s samples (the book's jittered ones unless told) from
+    /// `--seed`'s stream (or the shard's).
     pub fn open(&self) -> Result<Job, Error> {
         let mut job = self.image.open()?;
         let noise = &self.noise;
-        job.settings.sampling = Sampling::Jittered {
-            samples: noise.samples.unwrap_or(S),
-        };
+        let sampler = noise.sampler.unwrap_or_default();
+        job.settings.sampling = sampler.sampling(noise.samples.unwrap_or(S));
         job.settings.seed = noise.seed;
         job.settings.shard = noise.shard;
         Ok(job)

@@ -127,7 +127,7 @@ where
             let j = height - 1 - row;
             let start = row as usize * width as usize;
             for (i, p) in (0..width).zip(&mut pixels[start..start + width as usize]) {
-                let (du, dv) = sampling.offset(s, &mut p.sampler.rng);
+                let (du, dv) = sampling.offset(s, &mut p.sampler);
                 let (u, v) = ((f64::from(i) + du) / nx, (f64::from(j) + dv) / ny);
                 p.mean.add(sample(u, v, &mut p.sampler));
             }

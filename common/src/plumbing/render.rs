@@ -107,7 +107,9 @@ impl RenderSettings {
     pub fn provenance(&self) -> Option<Provenance> {
         match self.sampling {
             Sampling::PixelCorner => None,
-            Sampling::Jittered { samples } | Sampling::Stratified { samples } => Some(Provenance {
+            Sampling::Jittered { samples }
+            | Sampling::Stratified { samples }
+            | Sampling::Sobol { samples } => Some(Provenance {
                 samples: samples.into(),
                 seed: Some(self.seed),
                 shard: self.shard,
