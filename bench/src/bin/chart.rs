@@ -7,7 +7,7 @@
 
 use ch12_cover::Accel;
 use common::book::image::Image;
-use common::book::sampling::Sampling;
+use common::plumbing::cli::SamplerArg;
 use common::plumbing::render::RenderSettings;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -52,7 +52,8 @@ struct Series {
     scene: Scene,
     label: &'static str,
     methods: Methods,
-    stratified: bool,
+    /// Where the pixel's and the lens's points fall (`--sampler`).
+    sampler: SamplerArg,
     threads: usize,
     accel: Accel,
     /// Known to converge to something other than the reference: no slope is fitted.
@@ -93,22 +94,23 @@ fn series() -> Vec<Series> {
         ..exact
     };
     let cover = Scene::Cover { grid: 22 };
-    let s = |scene, label, methods, stratified, threads, accel, biased| Series {
+    let s = |scene, label, methods, sampler, threads, accel, biased| Series {
         scene,
         label,
         methods,
-        stratified,
+        sampler,
         threads,
         accel,
         biased,
     };
     use Accel::{Bvh, List};
+    use SamplerArg::{Random, Sobol, Stratified};
     vec![
         s(
             Scene::Diffuse,
             "exact Lambertian",
             exact,
-            false,
+            Random,
             0,
             List,
             false,
@@ -117,7 +119,7 @@ fn series() -> Vec<Series> {
             Scene::Diffuse,
             "in-ball (book)",
             book_diffuse,
-            false,
+            Random,
             0,
             List,
             true,
@@ -126,7 +128,7 @@ fn series() -> Vec<Series> {
             Scene::Diffuse,
             "exact, stratified",
             exact,
-            true,
+            Stratified,
             0,
             List,
             false,
@@ -135,7 +137,7 @@ fn series() -> Vec<Series> {
             Scene::Diffuse,
             "exact, 1 thread",
             exact,
-            false,
+            Random,
             1,
             List,
             false,
@@ -144,7 +146,7 @@ fn series() -> Vec<Series> {
             Scene::Dielectric,
             "exact Fresnel",
             exact,
-            false,
+            Random,
             0,
             List,
             false,
@@ -153,7 +155,7 @@ fn series() -> Vec<Series> {
             Scene::Dielectric,
             "Schlick, book's cosine (book)",
             book_glass,
-            false,
+            Random,
             0,
             List,
             true,
@@ -162,7 +164,7 @@ fn series() -> Vec<Series> {
             Scene::Dielectric,
             "Schlick, air-side cosine",
             schlick,
-            false,
+            Random,
             0,
             List,
             true,
@@ -171,23 +173,33 @@ fn series() -> Vec<Series> {
             Scene::Dielectric,
             "exact, stratified",
             exact,
-            true,
+            Stratified,
             0,
             List,
             false,
         ),
-        s(cover, "exact, BVH", exact, false, 0, Bvh, false),
-        s(cover, "exact, list", exact, false, 0, List, false),
+        s(cover, "exact, BVH", exact, Random, 0, Bvh, false),
+        s(cover, "exact, list", exact, Random, 0, List, false),
         s(
             cover,
             "book methods, BVH",
             Methods::BOOK,
-            false,
+            Random,
             0,
             Bvh,
             true,
         ),
-        s(cover, "exact, BVH, 1 thread", exact, false, 1, Bvh, false),
+        s(cover, "exact, BVH, 1 thread", exact, Random, 1, Bvh, false),
+        s(
+            cover,
+            "exact, BVH, stratified",
+            exact,
+            Stratified,
+            0,
+            Bvh,
+            false,
+        ),
+        s(cover, "exact, BVH, Sobol", exact, Sobol, 0, Bvh, false),
     ]
 }
 
@@ -214,11 +226,7 @@ fn sweep(s: &Series, reference: &Image, counts: &[u32], quick: bool) -> Vec<Poin
         .iter()
         .map(|&spp| {
             let mut settings = RenderSettings::new(w, h).seed(SEED).threads(s.threads);
-            settings.sampling = if s.stratified {
-                Sampling::Stratified { samples: spp }
-            } else {
-                Sampling::Jittered { samples: spp }
-            };
+            settings.sampling = s.sampler.sampling(spp);
             // The fastest of a few runs: the machine is shared, and load only ever adds time.
             let repeats = if spp <= 128 {
                 3
