@@ -15,8 +15,9 @@ use support::{
 
 fn named_first(file: &[u8], scene: Option<Scene>, samples: Option<u32>, name: &str) {
     let o = check(file, scene, samples);
-    assert!(!o.matches, "{name} passes for the book's: {}", account(&o));
-    assert_eq!(first_mistake(&o), Some(name), "{}", account(&o));
+    if let Some(account) = unless_named_first(&o, name) {
+        panic!("{name} not named first: {account}");
+    }
 }
 
 /// A compile-time switch, its scene and size, whether `--chapter` is given, the name expected.

@@ -128,7 +128,15 @@ impl Camera {
     /// sharp, nearer and farther ones blur.
     #[inline]
     pub fn get_ray_through_lens<R: Rng + ?Sized>(&self, s: f64, t: f64, rng: &mut R) -> Ray {
-        let offset = self.lens_offset(rng);
+        self.get_ray_from_lens(s, t, random_in_unit_disk(rng))
+    }
+
+    /// The ray through (s, t) from the lens point `disk`, a point of the unit disk (random in
+    /// the book; the samplers beyond it choose it).
+    #[inline]
+    #[must_use]
+    pub fn get_ray_from_lens(&self, s: f64, t: f64, disk: Vec3) -> Ray {
+        let offset = self.lens_offset_at(disk);
         Ray::new(
             self.origin + offset,
             self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin - offset,
@@ -143,7 +151,14 @@ impl Camera {
     /// and `v` span.
     #[inline]
     pub fn lens_offset<R: Rng + ?Sized>(&self, rng: &mut R) -> Vec3 {
-        let rd = self.lens_radius * random_in_unit_disk(rng);
+        self.lens_offset_at(random_in_unit_disk(rng))
+    }
+
+    /// The lens point `disk` of the unit disk, as that offset.
+    #[inline]
+    #[must_use]
+    pub fn lens_offset_at(&self, disk: Vec3) -> Vec3 {
+        let rd = self.lens_radius * disk;
         self.u * rd.x + self.v * rd.y
     }
 }
@@ -164,22 +179,6 @@ impl Lens for ThinLens {
     #[inline]
     fn ray(&self, camera: &Camera, s: f64, t: f64, sampler: &mut Sampler) -> Ray {
         camera.get_ray_from_lens(s, t, sampler.lens_point())
-    }
-}
-
-impl Camera {
-    /// The ray through (s, t) from the lens point `disk`, a point of the unit disk: the book's
-    /// [`Camera::get_ray_through_lens`] with the point given, for the samplers beyond the book
-    /// (for the book's, [`Sampler::lens_point`] draws it as the book does).
-    #[inline]
-    #[must_use]
-    pub fn get_ray_from_lens(&self, s: f64, t: f64, disk: Vec3) -> Ray {
-        let rd = self.lens_radius * disk;
-        let offset = self.u * rd.x + self.v * rd.y;
-        Ray::new(
-            self.origin + offset,
-            self.lower_left_corner + s * self.horizontal + t * self.vertical - self.origin - offset,
-        )
     }
 }
 

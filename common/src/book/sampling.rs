@@ -121,24 +121,8 @@ impl Sampler {
         }
         let spread = self.spread.as_mut().expect("set above");
         spread.sample = s;
-        let seeds = spread.seeds;
-        match sampling {
-            Sampling::Sobol { .. } => {
-                let (x, y) = sobol_2d(s);
-                (
-                    fraction(owen_scramble(x, seeds[0])),
-                    fraction(owen_scramble(y, seeds[1])),
-                )
-            }
-            _ => {
-                let (cols, rows) = Sampling::strata(sampling.samples());
-                let (du, dv) = uniform_pair(&mut self.rng);
-                (
-                    (f64::from(s % cols) + du) / f64::from(cols),
-                    (f64::from(s / cols) + dv) / f64::from(rows),
-                )
-            }
-        }
+        let [x, y, _, _] = spread.seeds;
+        self.spread_point(sampling, s, (x, y))
     }
 
     /// A point of the unit disk (z = 0) for the lens: the book's uniform random one, or, where
@@ -148,32 +132,33 @@ impl Sampler {
         let Some(Spread {
             sampling,
             sample,
-            seeds,
+            seeds: [_, _, x, y],
             shuffle,
         }) = self.spread
         else {
             return random_in_unit_disk(&mut self.rng);
         };
-        let n = sampling.samples();
-        let k = shuffle.apply(sample, n);
-        let (u, v) = match sampling {
-            Sampling::Sobol { .. } => {
-                let (x, y) = sobol_2d(k);
-                (
-                    fraction(owen_scramble(x, seeds[2])),
-                    fraction(owen_scramble(y, seeds[3])),
-                )
-            }
-            _ => {
-                let (cols, rows) = Sampling::strata(n);
-                let (du, dv) = uniform_pair(&mut self.rng);
-                (
-                    (f64::from(k % cols) + du) / f64::from(cols),
-                    (f64::from(k / cols) + dv) / f64::from(rows),
-                )
-            }
-        };
+        let k = shuffle.apply(sample, sampling.samples());
+        let (u, v) = self.spread_point(sampling, k, (x, y));
         concentric_disk(u, v)
+    }
+
+    /// Point `k` of the pixel's spread set in [0, 1)²: the Sobol point scrambled by
+    /// `scrambles`, or a jittered point of stratum `k`.
+    fn spread_point(&mut self, sampling: Sampling, k: u32, scrambles: (u32, u32)) -> (f64, f64) {
+        if let Sampling::Sobol { .. } = sampling {
+            let (x, y) = sobol_2d(k);
+            return (
+                fraction(owen_scramble(x, scrambles.0)),
+                fraction(owen_scramble(y, scrambles.1)),
+            );
+        }
+        let (cols, rows) = Sampling::strata(sampling.samples());
+        let (du, dv) = uniform_pair(&mut self.rng);
+        (
+            (f64::from(k % cols) + du) / f64::from(cols),
+            (f64::from(k / cols) + dv) / f64::from(rows),
+        )
     }
 
     /// Counts one traced ray, for the statistics line.
