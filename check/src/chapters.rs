@@ -17,7 +17,7 @@ use common::book::random::{PixelRng, pixel_rng, random_on_hemisphere};
 use common::book::ray::Ray;
 use common::book::sampling::{Sampler, Sampling, pixel_color};
 use common::book::sphere::Sphere;
-use common::book::trace::{MAX_DEPTH, Scattering};
+use common::book::trace::MAX_DEPTH;
 use common::book::vec3::{Color, Point3};
 use common::editions::methods::Methods;
 use common::editions::picture::StageSampler;
@@ -547,6 +547,9 @@ impl SceneSampler {
                 ray: Ray::new(rec.p, random_on_hemisphere(rec.normal, rng)),
             });
         }
-        self.variant.exhibit.scatter(ray, rec, rng)
+        match self.variant.exhibit {
+            Some(exhibit) => exhibit.scatter(rec.material, ray, rec, rng),
+            None => rec.material.scatter(ray, rec, rng),
+        }
     }
 }

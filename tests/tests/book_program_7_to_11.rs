@@ -10,15 +10,19 @@
 
 use ch12_cover::scene::Layout;
 use common::book::camera::Camera;
-use common::book::diffuse::Diffuse;
-use common::book::hittable::HittableList;
+use common::book::diffuse::{Diffuse, scattered};
+use common::book::hittable::{HitRecord, HittableList};
 use common::book::image::Image;
-use common::book::material::Material;
+use common::book::material::{Material, Scatter};
+use common::book::points::sphere_point;
+use common::book::random::uniform;
+use common::book::ray::Ray;
 use common::book::sampling::{Sampler, Sampling};
 use common::book::sphere::Sphere;
-use common::book::trace::{MAX_DEPTH, Tracer, ray_color};
+use common::book::trace::{MAX_DEPTH, Scattering, Tracer, ray_color};
 use common::book::vec3::Color;
 use common::plumbing::render::{RenderSettings, render};
+use std::cell::Cell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -360,8 +364,8 @@ fn spread_scene(scene: &str, sampling: Sampling) -> Moments {
 
 #[test]
 fn the_spread_samplers_converge_to_the_books_program() {
-    // `--sampler stratified` and `sobol` move where a pixel's points and its lens points fall,
-    // not what a pixel averages: the glass and the lens converge to the book's program as the
+    // `--sampler stratified` and `sobol` move where a pixel's points, its lens points and its
+    // first diffuse bounces fall, not what a pixel averages: the glass and the lens converge to the book's program as the
     // book's sampling does. Their samples are not independent, so a pixel's sample variance
     // overstates its mean's error: the largest |z| is held to the limit, mean z² is not.
     let cases = [("9", 0), ("11", 0), ("9", 1), ("11", 1)];
@@ -398,4 +402,50 @@ fn the_spread_samplers_converge_to_the_books_program() {
         max > threshold,
         "a lens reusing the pixel's numbers passes: |z| {max:.2}"
     );
+    // And the first bounce's direction made from the pixel point's numbers, so that where in
+    // the pixel a ray starts decides where it bounces.
+    let reused = |u: f64, v: f64, s: &mut Sampler| {
+        let pixel = (
+            (u * f64::from(WIDTH)).fract(),
+            (v * f64::from(HEIGHT)).fract(),
+        );
+        let first = FirstBounceFrom(Cell::new(Some(pixel)));
+        Tracer::BOOK.with_scattering(first).ray_color(
+            &Camera::AXIS_ALIGNED.get_ray(u, v),
+            &world,
+            s,
+        )
+    };
+    let chapter = render(&settings(), reused).image;
+    let (max, _) = agreement(&ours(&chapter, reused), "9");
+    eprintln!("chapter 9, the first bounce the pixel point's numbers: largest |z| {max:.2}");
+    assert!(
+        max > threshold,
+        "a first bounce reusing the pixel's numbers passes: |z| {max:.2}"
+    );
+}
+
+/// A mistaken rule for the power test: the first diffuse bounce's ball point made from the
+/// pixel point's numbers, then the book's.
+struct FirstBounceFrom(Cell<Option<(f64, f64)>>);
+
+impl Scattering for FirstBounceFrom {
+    fn scatter(
+        &self,
+        ray: &Ray,
+        rec: &HitRecord<'_, Material>,
+        sampler: &mut Sampler,
+    ) -> Option<Scatter> {
+        if let Material::Lambertian { albedo, .. } = *rec.material
+            && let Some((u, v)) = self.0.take()
+        {
+            let offset = uniform(&mut sampler.rng).cbrt() * sphere_point(u, v);
+            let ray = Ray::new(rec.p, scattered(rec.normal, offset));
+            return Some(Scatter {
+                attenuation: albedo,
+                ray,
+            });
+        }
+        rec.material.scatter(ray, rec, &mut sampler.rng)
+    }
 }

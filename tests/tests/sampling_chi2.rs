@@ -23,8 +23,8 @@ use weekend_tests::stats::{Chi2, chi2_test, ks_uniform, sidak};
 /// The chance that a right sampler fails any of this file's short χ² tests, whatever the seed.
 const FAMILY: f64 = 0.001;
 /// The short χ² tests: unit vector, ball, disk, four normals each for the exact Lambertian
-/// and the in-ball bounce against its own density, and the spread samplers' four.
-const CHI2_TESTS: u32 = 15;
+/// and the in-ball bounce against its own density, and the spread samplers' six.
+const CHI2_TESTS: u32 = 17;
 const N_MU: usize = 21;
 const N_PHI: usize = 40;
 const SAMPLES: u64 = 500_000;
@@ -85,19 +85,33 @@ fn unit_vector_chi2(n: u64) -> Chi2 {
 
 /// The unit ball in cells of equal volume: 10 shells of equal r³ times the sphere's cells.
 fn ball_chi2(n: u64) -> Chi2 {
-    const SHELLS: usize = 10;
     let mut rng = rng(2);
+    ball_cells_chi2((0..n).map(|_| random_in_unit_sphere(&mut rng)))
+}
+
+/// χ² of `points` against the uniform law in the unit ball, in cells of equal volume: 10 shells
+/// of equal r³ times the sphere's 11 × 20 cells. A point outside lands in an extra cell that
+/// expects nothing.
+fn ball_cells_chi2(points: impl Iterator<Item = Vec3>) -> Chi2 {
+    const SHELLS: usize = 10;
     let shape = SphereBins::new(Vec3::new(0.0, 0.0, 1.0), 11, 20);
-    let mut counts = vec![0u64; SHELLS * shape.counts.len()];
-    for _ in 0..n {
-        let p = random_in_unit_sphere(&mut rng);
+    let cells = SHELLS * shape.counts.len();
+    let mut counts = vec![0u64; cells + 1];
+    let mut n = 0u64;
+    for p in points {
         let r3 = p.length_squared().powf(1.5);
         let shell = ((r3 * SHELLS as f64) as usize).min(SHELLS - 1);
         // The centre has no direction: count it in any cell of its (innermost) shell.
         let cell = if p == Vec3::ZERO { 0 } else { shape.cell(p) };
-        counts[shell * shape.counts.len() + cell] += 1;
+        counts[if r3 >= 1.0 {
+            cells
+        } else {
+            shell * shape.counts.len() + cell
+        }] += 1;
+        n += 1;
     }
-    let expected = vec![n as f64 / counts.len() as f64; counts.len()];
+    let mut expected = vec![n as f64 / cells as f64; cells];
+    expected.push(0.0);
     chi2_test(&counts, &expected)
 }
 
@@ -223,9 +237,10 @@ const PIXELS: u64 = 50_000;
 const SPREAD: u32 = 16;
 const TESTED: u32 = 5;
 
-/// The pixel offset and the lens point of sample [`TESTED`] of [`SPREAD`] in each of
-/// [`PIXELS`] pixels, every pixel its own generator (or, if `shared`, all one pixel's).
-fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3)> {
+/// The pixel offset, the lens point and the first bounce's ball point of sample [`TESTED`] of
+/// [`SPREAD`] in each of [`PIXELS`] pixels, every pixel its own generator (or, if `shared`, all
+/// one pixel's).
+fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3, Vec3)> {
     (0..PIXELS)
         .map(|k| {
             let mut sampler = Sampler::new(pixel_rng(SEED, if shared { 0 } else { k }));
@@ -233,8 +248,13 @@ fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3)> {
             for s in 0..SPREAD {
                 let offset = sampling.offset(s, &mut sampler);
                 let lens = sampler.lens_point();
+                let ball = sampler
+                    .first_bounce_point()
+                    .expect("a spread sample's first bounce");
+                // Once a sample: later bounces draw from the generator, as the book's do.
+                assert_eq!(sampler.first_bounce_point(), None);
                 if s == TESTED {
-                    tested = Some((offset, lens));
+                    tested = Some((offset, lens, ball));
                 }
             }
             tested.expect("drawn")
@@ -246,8 +266,8 @@ fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3)> {
 fn spread_samplers_are_uniform_over_their_scramblings() {
     // A pixel's spread points are too even to fail a χ² test of their own: what must be
     // uniform is one sample's point over the pixels' independent scramblings. Sobol's point,
-    // and either sampler's lens point, over the pixel and the disk; a stratified sample's
-    // point within its own cell of the 4 × 4 strata.
+    // and either sampler's lens and first-bounce points, over the pixel, the disk and the ball;
+    // a stratified sample's point within its own cell of the 4 × 4 strata.
     let (sobol, strata) = (
         spread_points(Sampling::Sobol { samples: SPREAD }, false),
         spread_points(Sampling::Stratified { samples: SPREAD }, false),
@@ -257,11 +277,13 @@ fn spread_samplers_are_uniform_over_their_scramblings() {
     for (what, r) in [
         ("Sobol pixel", square_cells_chi2(sobol.iter().map(|p| p.0))),
         ("Sobol lens", disk_cells_chi2(sobol.iter().map(|p| p.1))),
+        ("Sobol bounce", ball_cells_chi2(sobol.iter().map(|p| p.2))),
         (
             "strata pixel",
             square_cells_chi2(strata.iter().map(|p| within(p.0))),
         ),
         ("strata lens", disk_cells_chi2(strata.iter().map(|p| p.1))),
+        ("strata bounce", ball_cells_chi2(strata.iter().map(|p| p.2))),
     ] {
         assert_fits(what, &r, level());
     }
@@ -269,6 +291,12 @@ fn spread_samplers_are_uniform_over_their_scramblings() {
     let alike = spread_points(Sampling::Sobol { samples: SPREAD }, true);
     let r = square_cells_chi2(alike.iter().map(|p| p.0));
     assert!(r.p_value < level(), "one scrambling passed: {r:?}");
+    let r = ball_cells_chi2(alike.iter().map(|p| p.2));
+    assert!(r.p_value < level(), "one scrambling's bounce passed: {r:?}");
+    // The book's sampling has no spread point: its first bounce draws from the generator.
+    let mut book = Sampler::new(pixel_rng(SEED, 0));
+    let _ = Sampling::Jittered { samples: SPREAD }.offset(0, &mut book);
+    assert_eq!(book.first_bounce_point(), None);
 }
 
 /// The seeds the power test draws its wrong sampler at.

@@ -15,7 +15,7 @@ use crate::book::material::Material;
 use crate::book::random::pixel_rng;
 use crate::book::ray::Ray;
 use crate::book::sampling::{Mean, Sampler, Sampling};
-use crate::book::trace::Tracer;
+use crate::book::trace::{Scattering, Tracer};
 use crate::book::vec3::{Color, Vec3};
 
 /// What every pixel of an image shares: the scene, the camera, the tracer and the sampling.
@@ -216,9 +216,10 @@ impl<'a> Pairs<'a> {
             Some(_) if pixel.depth == self.tracer.max_depth => Some(Color::ZERO),
             Some(found) => {
                 let rec = found.record(&pixel.ray);
-                let scatter = rec
-                    .material
-                    .scatter(&pixel.ray, &rec, &mut pixel.sampler.rng);
+                let scatter = self
+                    .tracer
+                    .scattering
+                    .scatter(&pixel.ray, &rec, &mut pixel.sampler);
                 scatter.map_or(Some(Color::ZERO), |s| {
                     pixel.throughput = pixel.throughput.mul_elem(s.attenuation);
                     pixel.ray = s.ray;

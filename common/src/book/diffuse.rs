@@ -30,12 +30,20 @@ impl Diffuse {
             Diffuse::InBall => random_in_unit_sphere(rng),
             Diffuse::Lambertian => random_unit_vector(rng),
         };
-        let direction = normal + offset;
-        if direction.length_squared() < 1e-16 {
-            normal
-        } else {
-            direction
-        }
+        scattered(normal, offset)
+    }
+}
+
+/// The direction N + `offset` about the unit `normal`, or N itself where the offset cancels it
+/// to within rounding, as the cancelled direction carries no information.
+#[inline]
+#[must_use]
+pub fn scattered(normal: Vec3, offset: Vec3) -> Vec3 {
+    let direction = normal + offset;
+    if direction.length_squared() < 1e-16 {
+        normal
+    } else {
+        direction
     }
 }
 // ANCHOR_END: direction

@@ -1,10 +1,10 @@
 //! Chapter 6, beyond the book: sample points spread more evenly than independent ones (`--sampler`), for
-//! the pixel and the lens: jittered strata, and Owen-scrambled Sobol points. Each pixel
+//! the pixel, the lens and the first diffuse bounce: jittered strata, and Owen-scrambled Sobol points. Each pixel
 //! scrambles its own, from its own generator, so pixels stay independent of each other.
 
 use crate::book::random::splitmix64;
 use crate::book::vec3::Vec3;
-use std::f64::consts::FRAC_PI_4;
+use std::f64::consts::{FRAC_PI_4, TAU};
 
 /// A nested scramble of the 32 bits of `x`: each bit flipped or not by a hash of `seed` and of
 /// the bits above it only, so points that share their leading bits (one cell of a grid of
@@ -30,9 +30,8 @@ pub fn owen_scramble(x: u32, seed: u32) -> u32 {
 pub fn sobol_2d(i: u32) -> (u32, u32) {
     let (mut y, mut v, mut bits) = (0u32, 1u32 << 31, i);
     while bits != 0 {
-        if bits & 1 == 1 {
-            y ^= v;
-        }
+        // Without a branch: a pixel's indices come shuffled, so one would be mispredicted often.
+        y ^= v & (bits & 1).wrapping_neg();
         v ^= v >> 1;
         bits >>= 1;
     }
@@ -106,9 +105,41 @@ pub fn concentric_disk(u: f64, v: f64) -> Vec3 {
     Vec3::new(r * phi.cos(), r * phi.sin(), 0.0)
 }
 
+/// The point of the unit sphere that (u, v) in [0, 1)² gives: z = 1 − 2u, φ = 2πv. By
+/// Archimedes' hat-box theorem equal areas go to equal areas, so uniform (u, v) give uniform
+/// directions and spread ones spread directions.
+#[must_use]
+pub fn sphere_point(u: f64, v: f64) -> Vec3 {
+    let z = 1.0 - 2.0 * u;
+    let ring = (1.0 - z * z).max(0.0).sqrt();
+    let (sin, cos) = (TAU * v).sin_cos();
+    Vec3::new(ring * cos, ring * sin, z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_sphere_map_keeps_areas_so_a_grid_fills_octants_and_caps_evenly() {
+        let n = 64;
+        let mut octants = [0u32; 8];
+        // The cap above z = ½ is a quarter of the sphere; a map taking z = cos πu, even about
+        // the equator as it is, would put a third of the points there.
+        let mut cap = 0;
+        for i in 0..n {
+            for j in 0..n {
+                let c = |k: u32| (f64::from(k) + 0.5) / f64::from(n);
+                let p = sphere_point(c(i), c(j));
+                assert!((p.length() - 1.0).abs() < 1e-12, "{p:?} is off the sphere");
+                let bit = |x: f64, b: usize| usize::from(x > 0.0) << b;
+                octants[bit(p.x, 0) | bit(p.y, 1) | bit(p.z, 2)] += 1;
+                cap += u32::from(p.z > 0.5);
+            }
+        }
+        assert_eq!(octants, [n * n / 8; 8]);
+        assert_eq!(cap, n * n / 4);
+    }
 
     #[test]
     fn the_first_2_to_the_m_sobol_points_are_a_net_and_stay_one_scrambled() {

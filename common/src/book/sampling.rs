@@ -1,7 +1,9 @@
 //! Chapter 6: antialiasing. A pixel's colour is the average of many samples, each the colour
 //! seen through a random point inside the pixel, so edges blend instead of stepping.
 
-use crate::book::points::{Shuffle, concentric_disk, fraction, owen_scramble, sobol_2d};
+use crate::book::points::{
+    Shuffle, concentric_disk, fraction, owen_scramble, sobol_2d, sphere_point,
+};
 use crate::book::random::{PixelRng, random_in_unit_disk, uniform_pair};
 use crate::book::vec3::{Color, Vec3};
 use rand::Rng;
@@ -85,10 +87,14 @@ pub struct Sampler {
 struct Spread {
     sampling: Sampling,
     sample: u32,
-    /// The pixel point's two scrambles, then the lens's two.
-    seeds: [u32; 4],
+    /// The pixel point's two scrambles, then the lens's two, then the first bounce's two.
+    seeds: [u32; 6],
     /// Which lens point each sample takes.
     shuffle: Shuffle,
+    /// Which first-bounce point each sample takes.
+    bounce_shuffle: Shuffle,
+    /// Whether this sample's first-bounce point was taken.
+    bounced: bool,
 }
 
 impl Sampler {
@@ -106,22 +112,21 @@ impl Sampler {
     /// the pixel's first sample draws its scrambles.
     fn spread(&mut self, sampling: Sampling, s: u32) -> (f64, f64) {
         if s == 0 || self.spread.is_none() {
-            let (a, b, c) = (
-                self.rng.next_u64(),
-                self.rng.next_u64(),
-                self.rng.next_u64(),
-            );
-            let seeds = [a as u32, (a >> 32) as u32, b as u32, (b >> 32) as u32];
+            let draws: [u64; 4] = std::array::from_fn(|_| self.rng.next_u64());
+            let [a, b, c, d] = draws.map(|n| [n as u32, (n >> 32) as u32]);
             self.spread = Some(Spread {
                 sampling,
                 sample: 0,
-                seeds,
-                shuffle: Shuffle::new(c as u32),
+                seeds: [a[0], a[1], b[0], b[1], d[0], d[1]],
+                shuffle: Shuffle::new(c[0]),
+                bounce_shuffle: Shuffle::new(c[1]),
+                bounced: false,
             });
         }
         let spread = self.spread.as_mut().expect("set above");
         spread.sample = s;
-        let [x, y, _, _] = spread.seeds;
+        spread.bounced = false;
+        let [x, y, ..] = spread.seeds;
         self.spread_point(sampling, s, (x, y))
     }
 
@@ -132,8 +137,9 @@ impl Sampler {
         let Some(Spread {
             sampling,
             sample,
-            seeds: [_, _, x, y],
+            seeds: [_, _, x, y, _, _],
             shuffle,
+            ..
         }) = self.spread
         else {
             return random_in_unit_disk(&mut self.rng);
@@ -141,6 +147,28 @@ impl Sampler {
         let k = shuffle.apply(sample, sampling.samples());
         let (u, v) = self.spread_point(sampling, k, (x, y));
         concentric_disk(u, v)
+    }
+
+    /// Beyond the book: the point of the unit ball for the first diffuse bounce of a spread
+    /// sample, once a sample; `None` for the book's sampling (which draws it from the generator)
+    /// and after the first. A uniform direction from the pixel's spread points, shuffled against
+    /// its pixel and lens points, times a radius of density 3r²: uniform in the ball, as the
+    /// book's is.
+    pub fn first_bounce_point(&mut self) -> Option<Vec3> {
+        let spread = self.spread.as_mut().filter(|s| !s.bounced)?;
+        spread.bounced = true;
+        let Spread {
+            sampling,
+            sample,
+            seeds: [.., x, y],
+            bounce_shuffle,
+            ..
+        } = *spread;
+        let k = bounce_shuffle.apply(sample, sampling.samples());
+        let (u, v) = self.spread_point(sampling, k, (x, y));
+        // The largest of three uniforms has the radius's law, P(r ≤ x) = x³, without a cube root.
+        let ((a, b), (c, _)) = (uniform_pair(&mut self.rng), uniform_pair(&mut self.rng));
+        Some(a.max(b).max(c) * sphere_point(u, v))
     }
 
     /// Point `k` of the pixel's spread set in [0, 1)²: the Sobol point scrambled by

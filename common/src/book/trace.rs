@@ -3,9 +3,9 @@
 
 use crate::book::acne::AcneGuard;
 use crate::book::background::background;
+use crate::book::diffuse::{Diffuse, scattered};
 use crate::book::hittable::{HitRecord, Hittable};
 use crate::book::material::{Material, Scatter};
-use crate::book::random::PixelRng;
 use crate::book::ray::Ray;
 use crate::book::sampling::Sampler;
 use crate::book::vec3::Color;
@@ -51,12 +51,13 @@ impl Background {
 /// The rule that turns a hit into a bounce. The book's is [`ByMaterial`]: each material
 /// scatters as it says; the bug museum supplies others to show a mistake or its fix.
 pub trait Scattering {
-    /// The bounce of `ray` at `rec`, or `None` if the ray is absorbed.
+    /// The bounce of `ray` at `rec`, drawn from the sample's `sampler`, or `None` if the ray
+    /// is absorbed.
     fn scatter(
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, Material>,
-        rng: &mut PixelRng,
+        sampler: &mut Sampler,
     ) -> Option<Scatter>;
 }
 
@@ -70,9 +71,22 @@ impl Scattering for ByMaterial {
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, Material>,
-        rng: &mut PixelRng,
+        sampler: &mut Sampler,
     ) -> Option<Scatter> {
-        rec.material.scatter(ray, rec, rng)
+        // Beyond the book: a spread sampler places a sample's first in-ball diffuse bounce too.
+        if let Material::Lambertian {
+            albedo,
+            diffuse: Diffuse::InBall,
+        } = *rec.material
+            && let Some(offset) = sampler.first_bounce_point()
+        {
+            let direction = scattered(rec.normal, offset);
+            return Some(Scatter {
+                attenuation: albedo,
+                ray: Ray::new(rec.p, direction),
+            });
+        }
+        rec.material.scatter(ray, rec, &mut sampler.rng)
     }
 }
 
@@ -137,7 +151,7 @@ impl<S: Scattering> Tracer<S> {
             if depth == self.max_depth {
                 break;
             }
-            let Some(scatter) = self.scattering.scatter(&ray, &rec, &mut sampler.rng) else {
+            let Some(scatter) = self.scattering.scatter(&ray, &rec, sampler) else {
                 return Color::ZERO;
             };
             throughput = throughput.mul_elem(scatter.attenuation);

@@ -8,6 +8,7 @@ use crate::book::random::{
     PixelRng, random_in_unit_sphere, random_on_hemisphere, random_unit_vector, uniform,
 };
 use crate::book::ray::Ray;
+use crate::book::sampling::Sampler;
 use crate::book::trace::Scattering;
 use crate::book::vec3::{Color, Vec3};
 
@@ -109,8 +110,9 @@ impl Scattering for Methods {
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, Material>,
-        rng: &mut PixelRng,
+        sampler: &mut Sampler,
     ) -> Option<Scatter> {
+        let rng = &mut sampler.rng;
         // The editions keep the normal against the ray (`set_face_normal`).
         let front = ray.direction.dot(rec.normal) < 0.0;
         let normal = if front { rec.normal } else { -rec.normal };

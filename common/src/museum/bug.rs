@@ -9,10 +9,10 @@ use crate::book::diffuse::Diffuse;
 use crate::book::hittable::HitRecord;
 use crate::book::image::Gamma;
 use crate::book::material::{Material, Reflectance, Scatter, dielectric_sides, refract};
-use crate::book::random::{PixelRng, Rng};
+use crate::book::random::Rng;
 use crate::book::ray::Ray;
 use crate::book::sampling::Sampler;
-use crate::book::trace::{Scattering, Tracer};
+use crate::book::trace::{ByMaterial, Scattering, Tracer};
 use crate::book::vec3::Color;
 
 /// A mistake on show. Some are the book's own defaults (the chapters follow the book); for
@@ -222,9 +222,9 @@ impl Scattering for Exhibit {
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, Material>,
-        rng: &mut PixelRng,
+        sampler: &mut Sampler,
     ) -> Option<Scatter> {
-        Exhibit::scatter(*self, rec.material, ray, rec, rng)
+        Exhibit::scatter(*self, rec.material, ray, rec, &mut sampler.rng)
     }
 }
 
@@ -235,11 +235,11 @@ impl Scattering for Option<Exhibit> {
         &self,
         ray: &Ray,
         rec: &HitRecord<'_, Material>,
-        rng: &mut PixelRng,
+        sampler: &mut Sampler,
     ) -> Option<Scatter> {
         match self {
-            Some(exhibit) => Scattering::scatter(exhibit, ray, rec, rng),
-            None => rec.material.scatter(ray, rec, rng),
+            Some(exhibit) => Scattering::scatter(exhibit, ray, rec, sampler),
+            None => ByMaterial.scatter(ray, rec, sampler),
         }
     }
 }

@@ -67,8 +67,9 @@ pub struct NoiseArgs<const S: u32> {
     /// Render shard K of N (e.g. 3/8) to a .pfm with its own random stream; `merge` averages them.
     #[arg(long, value_name = "K/N", value_parser = Shard::parse, allow_negative_numbers = true)]
     pub shard: Option<Shard>,
-    /// Where a pixel's samples and its lens points fall: the book's independent random points,
-    /// or (beyond the book) jittered strata, or Owen-scrambled Sobol points [default: random].
+    /// Where a pixel's samples, its lens points and its first diffuse bounces fall: the book's
+    /// independent random points, or (beyond the book) jittered strata, or Owen-scrambled Sobol
+    /// points [default: random].
     // Not a clap default: a flag left out is not recorded in a shard's command.
     #[arg(long, value_enum)]
     pub sampler: Option<SamplerArg>,
@@ -80,7 +81,7 @@ pub enum SamplerArg {
     /// Independent uniform points, as the book draws them.
     #[default]
     Random,
-    /// One jittered point in each cell of a grid over the pixel, and over the lens.
+    /// One jittered point in each cell of a grid over the pixel, the lens and the first bounce.
     Stratified,
     /// Owen-scrambled Sobol points, each pixel scrambling its own.
     Sobol,
