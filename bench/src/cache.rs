@@ -19,6 +19,17 @@ pub fn dir() -> PathBuf {
 /// The `w` × `h` image cached as `name`, or `render()`'s, which is then cached (through a
 /// temporary file and a rename, so never half-written; a failure to cache is said, not fatal).
 pub fn cached(name: &str, w: u32, h: u32, render: impl FnOnce() -> Image) -> Image {
+    let Ok(image) = try_cached(name, w, h, || Ok::<_, std::convert::Infallible>(render()));
+    image
+}
+
+/// As [`cached`], for a render that may fail: its error is returned and nothing is cached.
+pub fn try_cached<E>(
+    name: &str,
+    w: u32,
+    h: u32,
+    render: impl FnOnce() -> Result<Image, E>,
+) -> Result<Image, E> {
     let path = dir().join(name);
     if let Ok(bytes) = std::fs::read(&path)
         && bytes.len() == 24 * (w * h) as usize
@@ -31,9 +42,9 @@ pub fn cached(name: &str, w: u32, h: u32, render: impl FnOnce() -> Image) -> Ima
             .chunks_exact(3)
             .map(|c| Color::new(c[0], c[1], c[2]))
             .collect();
-        return Image::from_pixels(w, h, pixels);
+        return Ok(Image::from_pixels(w, h, pixels));
     }
-    let image = render();
+    let image = render()?;
     let bytes: Vec<u8> = image
         .pixels()
         .iter()
@@ -47,5 +58,5 @@ pub fn cached(name: &str, w: u32, h: u32, render: impl FnOnce() -> Image) -> Ima
     if let Err(e) = written {
         eprintln!("  not cached: {e}");
     }
-    image
+    Ok(image)
 }
