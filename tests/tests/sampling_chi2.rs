@@ -248,11 +248,12 @@ fn spread_points(sampling: Sampling, shared: bool) -> Vec<((f64, f64), Vec3, Vec
             for s in 0..SPREAD {
                 let offset = sampling.offset(s, &mut sampler);
                 let lens = sampler.lens_point();
-                let ball = sampler
-                    .first_bounce_point()
+                let along = sampler
+                    .first_bounce_direction()
                     .expect("a spread sample's first bounce");
+                let ball = Diffuse::InBall.offset_along(along, &mut sampler.rng);
                 // Once a sample: later bounces draw from the generator, as the book's do.
-                assert_eq!(sampler.first_bounce_point(), None);
+                assert_eq!(sampler.first_bounce_direction(), None);
                 if s == TESTED {
                     tested = Some((offset, lens, ball));
                 }
@@ -296,7 +297,7 @@ fn spread_samplers_are_uniform_over_their_scramblings() {
     // The book's sampling has no spread point: its first bounce draws from the generator.
     let mut book = Sampler::new(pixel_rng(SEED, 0));
     let _ = Sampling::Jittered { samples: SPREAD }.offset(0, &mut book);
-    assert_eq!(book.first_bounce_point(), None);
+    assert_eq!(book.first_bounce_direction(), None);
 }
 
 /// The seeds the power test draws its wrong sampler at.

@@ -149,12 +149,11 @@ impl Sampler {
         concentric_disk(u, v)
     }
 
-    /// Beyond the book: the point of the unit ball for the first diffuse bounce of a spread
-    /// sample, once a sample; `None` for the book's sampling (which draws it from the generator)
-    /// and after the first. A uniform direction from the pixel's spread points, shuffled against
-    /// its pixel and lens points, times a radius of density 3r²: uniform in the ball, as the
-    /// book's is.
-    pub fn first_bounce_point(&mut self) -> Option<Vec3> {
+    /// Beyond the book: a uniform direction for the first diffuse bounce of a spread sample,
+    /// from the pixel's spread points (shuffled against its pixel and lens points), once a
+    /// sample; `None` for the book's sampling, whose bounces draw from the generator, and after
+    /// the first.
+    pub fn first_bounce_direction(&mut self) -> Option<Vec3> {
         let spread = self.spread.as_mut().filter(|s| !s.bounced)?;
         spread.bounced = true;
         let Spread {
@@ -166,9 +165,7 @@ impl Sampler {
         } = *spread;
         let k = bounce_shuffle.apply(sample, sampling.samples());
         let (u, v) = self.spread_point(sampling, k, (x, y));
-        // The largest of three uniforms has the radius's law, P(r ≤ x) = x³, without a cube root.
-        let ((a, b), (c, _)) = (uniform_pair(&mut self.rng), uniform_pair(&mut self.rng));
-        Some(a.max(b).max(c) * sphere_point(u, v))
+        Some(sphere_point(u, v))
     }
 
     /// Point `k` of the pixel's spread set in [0, 1)²: the Sobol point scrambled by

@@ -3,7 +3,7 @@
 
 use crate::book::acne::AcneGuard;
 use crate::book::background::background;
-use crate::book::diffuse::{Diffuse, scattered};
+use crate::book::diffuse::scattered;
 use crate::book::hittable::{HitRecord, Hittable};
 use crate::book::material::{Material, Scatter};
 use crate::book::ray::Ray;
@@ -73,13 +73,11 @@ impl Scattering for ByMaterial {
         rec: &HitRecord<'_, Material>,
         sampler: &mut Sampler,
     ) -> Option<Scatter> {
-        // Beyond the book: a spread sampler places a sample's first in-ball diffuse bounce too.
-        if let Material::Lambertian {
-            albedo,
-            diffuse: Diffuse::InBall,
-        } = *rec.material
-            && let Some(offset) = sampler.first_bounce_point()
+        // Beyond the book: a spread sampler places a sample's first diffuse bounce too.
+        if let Material::Lambertian { albedo, diffuse } = *rec.material
+            && let Some(along) = sampler.first_bounce_direction()
         {
+            let offset = diffuse.offset_along(along, &mut sampler.rng);
             let direction = scattered(rec.normal, offset);
             return Some(Scatter {
                 attenuation: albedo,
