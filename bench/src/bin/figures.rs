@@ -17,7 +17,8 @@
 //! the most any acceleration structure could buy; their shares of the BVH render's time are the
 //! split of where it goes. Then accuracy for the time: RMSE·√time of the cover at 300x200,
 //! 64 spp, ours and the C++ program's, against a converged render of ours (cached in
-//! target/weekend-bench/).
+//! target/weekend-bench/); and with `AUTHOR_PROGRAM`, the same against the author's program
+//! and his converged picture, with each of our samplers (`weekend_bench::efficiency`).
 
 use ch12_cover::scene::{BOOK_GRID, Layout, world_on_grid};
 use ch12_cover::{Accel, SAMPLES, SIZE, render_cover, render_with};
@@ -26,9 +27,10 @@ use common::{Color, Image};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
-use weekend_bench::cache;
+use weekend_bench::author::AuthorProgram;
 use weekend_bench::measure::{cpu_seconds, machine, rmse};
 use weekend_bench::oracle::Recorder;
+use weekend_bench::{cache, efficiency};
 
 /// The C++ program of the book's algorithm, compiled into the temporary directory (and removed
 /// when dropped).
@@ -289,6 +291,15 @@ fn main() {
     }
 
     accuracy_for_time(program.as_ref().ok(), author_factor.0);
+    // The same measure against the author's own program, at the same settings, with each sampler.
+    if let Some(src) = std::env::var_os("AUTHOR_PROGRAM") {
+        match AuthorProgram::build(Path::new(&src)).and_then(|p| efficiency::measure(&p)) {
+            Ok((scores, noise)) => efficiency::print(&scores, noise),
+            Err(e) => {
+                println!("\naccuracy for the time against the author's program: not run ({e})")
+            }
+        }
+    }
 
     let pair = |label: &str, a: (&str, i32, RenderSettings), b: (&str, i32, RenderSettings)| {
         println!("\n{label}:");
