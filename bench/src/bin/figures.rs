@@ -7,9 +7,10 @@
 //! (`tests/reference/book_ch07_11.cc`, one thread, compiled here with `$CXX -O3 -march=native`
 //! as the book's program was measured), so the ratio to it is measured, not quoted. With
 //! `AUTHOR_PROGRAM` set to the `main.cc` of the author's own 2016 program (his repository's first
-//! commit of code), that program is compiled the same way and timed once too, after the stand-in,
-//! and the ratios to it use its measured time; otherwise they use the 1.65x that the stand-in's
-//! time is scaled by (timed in pairs on another machine).
+//! commit of code), that program is compiled the same way and timed in three rounds in turn with
+//! the stand-in and our `ch12-cover` binary on 2 threads and 1, whole processes (the governing
+//! figure; build `ch12-cover` first), and the ratios below use its mean time; otherwise they use
+//! the 1.65x that the stand-in's time is scaled by (timed in pairs on another machine).
 //!
 //! Then the floor under any search (`weekend_bench::oracle`): at 300x200, in rounds that take
 //! turns with the C++ program, the render through the BVH, through an oracle that tests only
@@ -125,20 +126,74 @@ impl Drop for BookProgram {
     }
 }
 
-/// The wall seconds of the author's own 2016 program at its own settings (the cover at
-/// 1200x800, 10 spp: those of the book), compiled from `src` as the stand-in is; its image,
-/// which it prints, is not wanted.
-fn author_seconds(src: &Path) -> Result<f64, String> {
-    let exe = compile(src, "weekend-author-cover")?;
+/// Rounds of [`side_by_side`].
+const ROUNDS: usize = 3;
+
+/// The wall seconds of a whole process: `exe` with `args`, its standard output discarded.
+fn process_seconds(exe: &Path, args: &[&str]) -> Result<f64, String> {
     let start = Instant::now();
-    let ran = Command::new(&exe).stdout(Stdio::null()).status();
+    let ran = Command::new(exe).args(args).stdout(Stdio::null()).status();
     let seconds = start.elapsed().as_secs_f64();
-    let _ = std::fs::remove_file(&exe);
     match ran {
         Ok(status) if status.success() => Ok(seconds),
-        Ok(status) => Err(format!("it exited with {status}")),
-        Err(e) => Err(e.to_string()),
+        Ok(status) => Err(format!("{} exited with {status}", exe.display())),
+        Err(e) => Err(format!("{}: {e}", exe.display())),
     }
+}
+
+/// The governing figure: at the book's settings, whole processes in turn, [`ROUNDS`] rounds of
+/// the author's own 2016 program (compiled from `src` as the stand-in is, run at its own
+/// settings), the stand-in, and our `ch12-cover` (beside this binary: `cargo build --release
+/// -p ch12-cover`) on all threads and on one, writing its picture. Prints each round and returns
+/// the author's mean seconds.
+fn side_by_side(src: &Path, book: Option<&BookProgram>) -> Result<f64, String> {
+    let ours = std::env::current_exe()
+        .map_err(|e| e.to_string())?
+        .with_file_name("ch12-cover");
+    if !ours.exists() {
+        return Err(format!(
+            "{} is not built: cargo build --release -p ch12-cover",
+            ours.display()
+        ));
+    }
+    let author = compile(src, "weekend-author-cover")?;
+    let picture = std::env::temp_dir().join(format!("weekend-cover-{}.ppm", std::process::id()));
+    let picture = picture.to_string_lossy().into_owned();
+    println!(
+        "
+side by side at the book's settings, whole processes in turn, {ROUNDS} rounds \
+         (the author's 2016 program, the stand-in, ours on 2 threads and on 1):"
+    );
+    let mut authors = Vec::new();
+    let mut result = Ok(());
+    for round in 1..=ROUNDS {
+        let times = (|| {
+            let a = process_seconds(&author, &[])?;
+            let s = book.map_or(Ok(f64::NAN), |b| b.seconds(SIZE.0, SIZE.1))?;
+            let two = process_seconds(&ours, &["--quiet", "-o", &picture])?;
+            let one = process_seconds(&ours, &["--quiet", "--threads", "1", "-o", &picture])?;
+            Ok::<_, String>((a, s, two, one))
+        })();
+        let (a, s, two, one) = match times {
+            Ok(t) => t,
+            Err(e) => {
+                result = Err(e);
+                break;
+            }
+        };
+        authors.push(a);
+        println!(
+            "  round {round}: the author's {a:.2} s, the stand-in {s:.2} s, ours {two:.3} s and \
+             {one:.3} s on 1 thread: {:.1}x wall, {:.1}x per core ({:.1}x and {:.1}x the stand-in's)",
+            a / two,
+            a / one,
+            s / two,
+            s / one
+        );
+    }
+    let _ = std::fs::remove_file(&author);
+    let _ = std::fs::remove_file(&picture);
+    result.map(|()| authors.iter().sum::<f64>() / authors.len() as f64)
 }
 
 /// Renders and returns the result with the CPU seconds it took (all threads).
@@ -201,12 +256,12 @@ fn main() {
     // How much longer the author's program takes than the stand-in: measured if it is given.
     let mut author_factor = (1.65, "timed in pairs elsewhere; AUTHOR_PROGRAM measures it");
     if let Some(src) = std::env::var_os("AUTHOR_PROGRAM") {
-        match (author_seconds(Path::new(&src)), &reference) {
-            (Ok(a), Ok(s)) => {
-                println!("the author's 2016 program, one thread, its cover: {a:.2} s wall");
-                author_factor = (a / s, "its time measured above");
-            }
-            (Ok(a), Err(_)) => println!("the author's 2016 program: {a:.2} s wall"),
+        match (
+            side_by_side(Path::new(&src), program.as_ref().ok()),
+            &reference,
+        ) {
+            (Ok(a), Ok(s)) => author_factor = (a / s, "its rounds' time measured above"),
+            (Ok(_), Err(_)) => {}
             (Err(e), _) => println!("the author's 2016 program: not run ({e})"),
         }
     }
