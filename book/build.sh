@@ -16,6 +16,10 @@ if ! command -v mdbook >/dev/null 2>&1; then
 fi
 
 cargo build --profile web --target wasm32-unknown-unknown -p web
+# And again with WebAssembly's 128-bit vectors, which the tree's box test uses (the worker loads
+# it where the browser runs them): its own target directory, as the flags differ.
+RUSTFLAGS="-C target-feature=+simd128" CARGO_TARGET_DIR=target/web-simd \
+  cargo build --profile web --target wasm32-unknown-unknown -p web
 
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
@@ -26,4 +30,5 @@ if grep -Eiq '\b(warn|warning|error)\b' "$log"; then
 fi
 # After mdBook, which empties book/book/ as it starts.
 cp target/wasm32-unknown-unknown/web/web.wasm book/book/live/weekend.wasm
+cp target/web-simd/wasm32-unknown-unknown/web/web.wasm book/book/live/weekend-simd.wasm
 echo "built the book: book/book/index.html (serve it: python3 -m http.server -d book/book)"

@@ -28,7 +28,9 @@
         reject(new Error(event.message || "the worker failed to start"));
       };
     });
-    worker.postMessage(job);
+    // ?build=plain: the module without vector instructions, which the page would otherwise
+    // load only where the browser lacks them.
+    worker.postMessage({ ...job, build: query.get("build") || "" });
     return { worker, done };
   }
 
@@ -200,12 +202,13 @@
         canvas.dataset.firstFrame = first.toFixed(1);
         canvas.dataset.command = a.command;
         canvas.dataset.fnv1a64 = digest;
+        canvas.dataset.build = m.build;
         canvas.dataset.done = "1";
         command.textContent = a.command;
         const sampling = controls.sampled ? `${a.samples} of ${a.samples} samples a pixel` : "one sample at each pixel's corner";
         const rays = a.rays > 0 ? ` · ${thousands(a.rays)} rays` : "";
         status.textContent = `${sampling} · ${a.width}×${a.height} · ${seconds(m.ms)}${rays}`;
-        report({ page, done: true, fnv1a64: digest, ms: m.ms, command: a.command, frame_gap_ms: gap, first_frame_ms: first });
+        report({ page, done: true, fnv1a64: digest, ms: m.ms, command: a.command, frame_gap_ms: gap, first_frame_ms: first, build: m.build });
       }).catch((error) => {
         if (running !== mine) return;
         canvas.dataset.error = error.message;
@@ -287,8 +290,9 @@
         canvas.hidden = a.width === 0;
         status.textContent = `checked in ${seconds(m.ms)}; exit status ${a.status} (${["matches", "differs", "bad input"][a.status]})`;
         box.dataset.status = String(a.status);
+        box.dataset.build = m.build;
         box.dataset.done = "1";
-        report({ page: "check", verdict: a.lines[0], status: a.status, mistakes: a.mistakes, ms: m.ms });
+        report({ page: "check", verdict: a.lines[0], status: a.status, mistakes: a.mistakes, ms: m.ms, build: m.build });
       }).catch((error) => {
         if (running !== mine) return;
         status.textContent = "The check stopped: " + error.message;

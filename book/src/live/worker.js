@@ -4,6 +4,18 @@
 "use strict";
 
 let wasm = null;
+// Which build was loaded: "simd" (WebAssembly's 128-bit vectors) or "plain".
+let build = null;
+
+// A module of one function returning a 128-bit vector constant, written from the binary
+// format by hand: an engine that validates it runs the vector build.
+const VECTOR_PROBE = new Uint8Array([
+  0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00, // "\0asm", version 1
+  0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b, // types: () -> v128
+  0x03, 0x02, 0x01, 0x00, // one function of that type
+  0x0a, 0x16, 0x01, 0x14, 0x00, 0xfd, 0x0c, // its body: no locals, v128.const
+  ...new Array(16).fill(0), 0x0b, // sixteen zero bytes, end
+]);
 
 function memory(ptr, len) {
   // Read afresh each time: the memory's buffer is replaced whenever it grows.
@@ -18,10 +30,14 @@ function frame(ptr, width, height, samples, rows, total) {
   postMessage({ kind: "frame", width, height, samples, rows, total, rgba, command }, [rgba.buffer]);
 }
 
-async function load() {
+// Loads the vector build where the engine runs it, else the plain one; `asked` "plain" (the
+// page's ?build=plain) keeps to the plain one, so both can be tested in one browser.
+async function load(asked) {
   if (wasm) return;
-  const response = await fetch(new URL("weekend.wasm", self.location));
-  if (!response.ok) throw new Error(`weekend.wasm: ${response.status} ${response.statusText}`);
+  build = asked !== "plain" && WebAssembly.validate(VECTOR_PROBE) ? "simd" : "plain";
+  const file = build === "simd" ? "weekend-simd.wasm" : "weekend.wasm";
+  const response = await fetch(new URL(file, self.location));
+  if (!response.ok) throw new Error(`${file}: ${response.status} ${response.statusText}`);
   const bytes = await response.arrayBuffer();
   const imports = { weekend: { now: () => performance.now(), frame } };
   wasm = (await WebAssembly.instantiate(bytes, imports)).instance.exports;
@@ -44,7 +60,7 @@ function pixels() {
 onmessage = async (event) => {
   const job = event.data;
   try {
-    await load();
+    await load(job.build);
     const started = performance.now();
     let status;
     if (job.kind === "controls") {
@@ -68,7 +84,7 @@ onmessage = async (event) => {
     }
     const ms = performance.now() - started;
     const rgba = pixels();
-    postMessage({ kind: "done", status, answer: answer(), ms, rgba }, [rgba.buffer]);
+    postMessage({ kind: "done", status, answer: answer(), ms, rgba, build }, [rgba.buffer]);
   } catch (error) {
     // A trap (a panic in the Rust) or a failed load: say so; the worker is not reused.
     postMessage({ kind: "error", message: String(error && error.message ? error.message : error) });

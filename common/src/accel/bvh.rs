@@ -28,7 +28,10 @@ pub use among::Met;
 use build::{Item, build, widen};
 use deferred::Deferred;
 use leaf::next_up;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 use node::Narrow;
 use node::Node;
 use walk::{DEFERRED, Walk};
@@ -176,6 +179,12 @@ impl<M> Bvh<M> {
                 unsafe {
                     self.walk_narrow(&mut walk);
                 }
+                return walk.found();
+            }
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            if let Some(narrow) = Narrow::new(ray, t_min) {
+                let mut walk = Walk::new(self.root, ray, narrow, t_min, t_max, stack);
+                self.walk_narrow(&mut walk);
                 return walk.found();
             }
             self.nearest_in_f64(ray, t_min, t_max, stack)

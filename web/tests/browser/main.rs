@@ -38,12 +38,13 @@ impl Site {
     /// Serves the built book (and the fixtures folder `dir/fixtures`) for the test `name`.
     fn start(name: &str) -> Site {
         let book = native::root().join("book/book");
-        let wasm = book.join("live/weekend.wasm");
-        assert!(
-            wasm.is_file(),
-            "{} is missing: build the book first (bash book/build.sh)",
-            wasm.display()
-        );
+        for wasm in ["live/weekend.wasm", "live/weekend-simd.wasm"].map(|w| book.join(w)) {
+            assert!(
+                wasm.is_file(),
+                "{} is missing: build the book first (bash book/build.sh)",
+                wasm.display()
+            );
+        }
         let browser = chromium::binary().unwrap_or_else(|e| panic!("{e}"));
         let dir = scratch::dir(name);
         std::fs::create_dir_all(dir.join("fixtures")).unwrap();
@@ -102,6 +103,13 @@ fn chapter_page(site: &Site, case: &Case, n: usize) -> Result<(), String> {
     }
     let hash = string(&report, "fnv1a64")?;
     let page_ms = number(&report, "ms")?;
+    let build = string(&report, "build")?;
+    if build != case.build {
+        return Err(format!(
+            "the page loaded the {build} build, not the {}",
+            case.build
+        ));
+    }
     let flags = case.flags_of(string(&report, "command")?, &native::defaults(case.page))?;
 
     let file = site.dir.join(format!("native-{n}.ppm"));
@@ -212,6 +220,12 @@ fn check_page(site: &Site, fixture: &Fixture, n: usize) -> Result<(), String> {
         args.extend([format!("--{flag}"), (*value).to_owned()]);
     }
     let report = site.report(&path, "check", n)?;
+    let build = string(&report, "build")?;
+    if build != "simd" {
+        return Err(format!(
+            "the check page loaded the {build} build, not the simd one"
+        ));
+    }
     let verdict = string(&report, "verdict")?;
     let status = number(&report, "status")?;
     let mistakes: Vec<&str> = match field(&report, "mistakes")? {

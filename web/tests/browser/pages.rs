@@ -9,6 +9,9 @@ pub struct Case {
     pub page: &'static str,
     /// The URL's settings, which the page must turn into the same flags of its command.
     pub settings: Vec<(&'static str, &'static str)>,
+    /// The build the page must load: "simd" by default (Chromium runs WebAssembly's vectors),
+    /// "plain" when the URL asks for it (`build=plain`, which is no flag of the command).
+    pub build: &'static str,
 }
 
 /// Chapters 1 to 5: one ray through each pixel corner, so only the size (and 5's scene). Not the
@@ -22,13 +25,24 @@ const SAMPLED: [(&str, &str); 4] = [
     ("seed", "3"),
 ];
 
-/// Every case: all twelve chapters, every scene of 5 and 10, and the museum's flags.
+/// Every case: all twelve chapters, every scene of 5 and 10, the museum's flags, the cover at the
+/// book's settings, and three pages on the plain build.
 pub fn cases() -> Vec<Case> {
     let case = |page, base: &[(&'static str, &'static str)], extra: &[_]| Case {
         page,
         settings: base.iter().chain(extra).copied().collect(),
+        build: "simd",
+    };
+    let plain = |page| Case {
+        build: "plain",
+        ..case(page, &SAMPLED, &[])
     };
     vec![
+        // The plain build too, where the vector build's tree walk (the cover) and its
+        // vectorised loops (every sampled chapter) differ from it: the same bytes.
+        plain("ch07-diffuse"),
+        plain("ch09-dielectric"),
+        plain("ch12-cover"),
         case("ch01-output-image", &CORNERS, &[]),
         case("ch02-vec3", &CORNERS, &[]),
         case("ch03-rays-background", &CORNERS, &[]),
@@ -49,6 +63,12 @@ pub fn cases() -> Vec<Case> {
         case("ch11-defocus", &SAMPLED, &[]),
         case("ch11-defocus", &SAMPLED, &[("bug", "defocus-from-centre")]),
         case("ch12-cover", &SAMPLED, &[]),
+        // The cover at the book's settings, the page's longest wait.
+        case(
+            "ch12-cover",
+            &[("width", "1200"), ("height", "800"), ("samples", "10")],
+            &[],
+        ),
     ]
 }
 
@@ -60,7 +80,12 @@ impl Case {
             .iter()
             .map(|(k, v)| format!("{k}={v}"))
             .collect();
-        format!("/{}.html?{}&report=1", self.page, query.join("&"))
+        let build = if self.build == "plain" {
+            "&build=plain"
+        } else {
+            ""
+        };
+        format!("/{}.html?{}{build}&report=1", self.page, query.join("&"))
     }
 
     /// A short name for messages: the page and its settings.
@@ -70,7 +95,7 @@ impl Case {
             .iter()
             .map(|(k, v)| format!("{k}={v}"))
             .collect();
-        format!("{} {}", self.page, settings.join(" "))
+        format!("{} {} ({})", self.page, settings.join(" "), self.build)
     }
 
     /// The flags of the page's `command` (after `--`), checked to run this chapter with exactly
@@ -133,6 +158,7 @@ mod tests {
         Case {
             page: "ch07-diffuse",
             settings: vec![("width", "64"), ("seed", "3"), ("diffuse", "lambertian")],
+            build: "simd",
         }
     }
 
@@ -150,6 +176,14 @@ mod tests {
             ch07().path(),
             "/ch07-diffuse.html?width=64&seed=3&diffuse=lambertian&report=1"
         );
+        let plain = Case {
+            build: "plain",
+            ..ch07()
+        };
+        assert_eq!(
+            plain.path(),
+            "/ch07-diffuse.html?width=64&seed=3&diffuse=lambertian&build=plain&report=1"
+        );
     }
 
     #[test]
@@ -165,6 +199,7 @@ mod tests {
         let at_defaults = Case {
             page: "ch07-diffuse",
             settings: vec![("width", "64"), ("seed", "0"), ("diffuse", "in-ball")],
+            build: "simd",
         };
         for (command, flags) in [
             (
@@ -182,6 +217,7 @@ mod tests {
         let book = Case {
             page: "ch07-diffuse",
             settings: vec![("width", "200"), ("seed", "0")],
+            build: "simd",
         };
         let got = book.flags_of("cargo run --release -p ch07-diffuse", &defaults());
         assert_eq!(got, Ok(vec![]));

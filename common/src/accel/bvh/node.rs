@@ -11,7 +11,10 @@
 
 use super::Child;
 use crate::accel::aabb::{Aabb, RayInverse};
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 use crate::book::ray::Ray;
 
 /// How many children a node has: eight `f32` lanes fill one 256-bit register.
@@ -162,6 +165,47 @@ impl Node {
     }
 }
 
+impl Node {
+    /// [`Node::enter_narrow`] in WebAssembly's 128-bit vectors, four boxes to an instruction,
+    /// twice. It has no fused multiply-add, so each face's t is face·(1/d), rounded, minus
+    /// origin·(1/d), rounded again: one rounding more than the AVX2 test's, u |x| in position,
+    /// so about u (4R + 3|x|) in all, which each face's pad still exceeds eight times.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    pub(super) fn enter_narrow(&self, ray: &Narrow, t_max: f32) -> (u32, [f32; WIDTH]) {
+        use core::arch::wasm32::{
+            f32x4, f32x4_le, f32x4_mul, f32x4_pmax, f32x4_pmin, f32x4_splat, f32x4_sub,
+            i32x4_bitmask, v128, v128_store,
+        };
+        let row =
+            |r: &[f32; WIDTH], h: usize| f32x4(r[4 * h], r[4 * h + 1], r[4 * h + 2], r[4 * h + 3]);
+        let mut t0 = [0.0f32; WIDTH];
+        let mut hit = 0u32;
+        for half in 0..2 {
+            let mut near_max: v128 = f32x4_splat(ray.t_min);
+            let mut far_min: v128 = f32x4_splat(t_max);
+            for axis in 0..3 {
+                let n = ray.near[axis];
+                let lo = row(&self.bounds[n][axis], half);
+                let hi = row(&self.bounds[1 - n][axis], half);
+                let inv = f32x4_splat(ray.inv_direction[axis]);
+                let oi = f32x4_splat(ray.scaled_origin[axis]);
+                // Neither bound is NaN (1/d is finite, unused slots give ±∞): pmax and pmin are
+                // then max and min.
+                near_max = f32x4_pmax(near_max, f32x4_sub(f32x4_mul(lo, inv), oi));
+                far_min = f32x4_pmin(far_min, f32x4_sub(f32x4_mul(hi, inv), oi));
+            }
+            // SAFETY: a store of four lanes into four floats of `t0`.
+            #[allow(unsafe_code)]
+            unsafe {
+                v128_store(t0[4 * half..].as_mut_ptr().cast::<v128>(), near_max);
+            }
+            hit |= u32::from(i32x4_bitmask(f32x4_le(near_max, far_min))) << (4 * half);
+        }
+        (hit, t0)
+    }
+}
+
 /// A ray set up for the `f32` test: 1/d and origin·(1/d) in `f32`, and t_min rounded down.
 ///
 /// The error of a face's t, in position along the axis, for a face at x and an origin within
@@ -169,7 +213,10 @@ impl Node {
 /// origin·(1/d)'s (u R) and the fused multiply-add's (u (|x| + R)): about u (4R + 2|x|), which
 /// each face's pad exceeds eight times or more. With t_min rounded down and the far bound t_max
 /// rounded up, the `f32` test meets every box the exact one does.
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Narrow {
     inv_direction: [f32; 3],
@@ -179,7 +226,10 @@ pub(super) struct Narrow {
     t_min: f32,
 }
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 impl Narrow {
     /// The ray ready for the `f32` test, or `None` if the processor lacks AVX2 or FMA, the ray
     /// starts beyond `REACH`, or some 1/d overflows `f32` (a direction component 0 or below
@@ -201,6 +251,13 @@ impl Narrow {
             t_min: down(t_min),
         })
     }
+}
+
+/// In WebAssembly built with `simd128`, every engine that loads the module runs it.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn available() -> bool {
+    true
 }
 
 /// Whether this processor has AVX2 and FMA (detected once, then a cached flag).

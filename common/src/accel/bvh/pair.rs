@@ -5,7 +5,10 @@
 //! (`accel::pairs` pairs a row's pixels this way: the cover renders 1.07–1.08 times as fast).
 
 use super::deferred::Deferred;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 use super::node::Narrow;
 use super::walk::{DEFERRED, Slabs, Walk};
 use super::{Bvh, Found};
@@ -36,6 +39,13 @@ impl<M> Bvh<M> {
                 unsafe {
                     self.pair_narrow(&mut a, &mut b);
                 }
+                return [a.found(), b.found()];
+            }
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            if let [Some(na), Some(nb)] = rays.map(|r| Narrow::new(r, t_min)) {
+                let mut a = Walk::new(self.root, rays[0], na, t_min, f64::INFINITY, sa);
+                let mut b = Walk::new(self.root, rays[1], nb, t_min, f64::INFINITY, sb);
+                self.pair_narrow(&mut a, &mut b);
                 return [a.found(), b.found()];
             }
             self.pair_in_f64(rays, t_min, [sa, sb])
@@ -78,6 +88,13 @@ impl<M> Bvh<M> {
     /// into the row's loop, the walks measured 1–2 % slower.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
+    #[inline(never)]
+    fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
+        self.pair(a, b);
+    }
+
+    /// [`Bvh::pair`] in `f32`, in WebAssembly built with `simd128`.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(never)]
     fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
         self.pair(a, b);

@@ -4,7 +4,10 @@
 //! ray enters beyond the nearest hit found since is dropped unvisited.
 
 use super::deferred::Deferred;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 use super::node::Narrow;
 use super::node::{Node, WIDTH, up};
 use super::{Bvh, Child, Found};
@@ -35,7 +38,10 @@ impl Slabs for RayInverse {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 impl Slabs for Narrow {
     #[inline(always)]
     fn enter(&self, node: &Node, _: f64, _: f64, bound: f32) -> (u32, [f32; WIDTH]) {
@@ -122,6 +128,12 @@ impl<M> Bvh<M> {
     /// arithmetic is inlined into it as vector instructions.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
+    pub(super) fn walk_narrow<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
+        while self.step(walk) {}
+    }
+
+    /// A walk to its end in `f32`, in WebAssembly built with `simd128`.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     pub(super) fn walk_narrow<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
         while self.step(walk) {}
     }
