@@ -3,6 +3,7 @@
 //! samples and seed are constants in `main`; a copy is built with them read from the command
 //! line instead, every other line as he wrote it, so it can be measured at the settings ours is.
 
+use crate::cxx::compile;
 use common::book::image::Image;
 use common::book::vec3::Color;
 use std::path::{Path, PathBuf};
@@ -44,26 +45,12 @@ impl AuthorProgram {
             }
             edited = edited.replacen(from, to, 1);
         }
-        let dir = std::env::temp_dir();
-        let id = std::process::id();
-        let src = dir.join(format!("weekend-author-{id}.cc"));
-        let exe = dir.join(format!("weekend-author-{id}"));
+        let src = std::env::temp_dir().join(format!("weekend-author-{}.cc", std::process::id()));
         std::fs::write(&src, edited).map_err(|e| format!("{}: {e}", src.display()))?;
-        let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
-        let headers = main_cc.parent().unwrap_or(Path::new("."));
-        let built = Command::new(&cxx)
-            .args(["-O3", "-march=native", "-I"])
-            .arg(headers)
-            .arg("-o")
-            .arg(&exe)
-            .arg(&src)
-            .status();
+        let built = compile(&src, "weekend-author-edited", main_cc.parent())
+            .map_err(|e| format!("{e} (the edited copy of {})", main_cc.display()));
         let _ = std::fs::remove_file(&src);
-        match built {
-            Ok(s) if s.success() => Ok(AuthorProgram(exe)),
-            Ok(_) => Err(format!("{cxx} failed on the edited {}", main_cc.display())),
-            Err(e) => Err(format!("{cxx}: {e}")),
-        }
+        built.map(AuthorProgram)
     }
 
     /// His cover at `width` x `height`, `samples` spp, `drand48` seeded with `seed` after the

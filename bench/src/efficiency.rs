@@ -95,11 +95,14 @@ pub fn measure(author: &AuthorProgram) -> Result<(Vec<Score>, f64), String> {
             .collect(),
     );
     let list = world_on_grid(Layout::Book, BOOK_GRID);
-    let ours: Vec<(SamplerArg, usize)> = [SamplerArg::Random, SamplerArg::Stratified]
-        .into_iter()
-        .chain([SamplerArg::Sobol])
-        .flat_map(|s| [(s, 0), (s, 1)])
-        .collect();
+    let ours: Vec<(SamplerArg, usize)> = [
+        SamplerArg::Random,
+        SamplerArg::Stratified,
+        SamplerArg::Sobol,
+    ]
+    .into_iter()
+    .flat_map(|s| [(s, 0), (s, 1)])
+    .collect();
     // Per program: the sum of squared errors over the rounds, and the fastest time.
     let mut tally = vec![(0.0, f64::INFINITY); 1 + ours.len()];
     for round in 0..ROUNDS {
@@ -121,7 +124,7 @@ pub fn measure(author: &AuthorProgram) -> Result<(Vec<Score>, f64), String> {
     let names = std::iter::once("the author's program, 1 thread".to_string()).chain(
         ours.iter().map(|(s, t)| {
             let threads = if *t == 0 { "2 threads" } else { "1 thread" };
-            format!("ours, {}, {threads}", sampler_name(*s))
+            format!("ours, {}, {threads}", s.name())
         }),
     );
     let scores = names
@@ -154,14 +157,5 @@ pub fn print(scores: &[Score], noise: f64) {
             s.efficiency(),
             his / s.efficiency()
         );
-    }
-}
-
-/// The sampler as `--sampler` names it.
-fn sampler_name(sampler: SamplerArg) -> &'static str {
-    match sampler {
-        SamplerArg::Random => "random",
-        SamplerArg::Stratified => "stratified",
-        SamplerArg::Sobol => "sobol",
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod author;
 pub mod cache;
+pub mod cxx;
 pub mod dispatch;
 pub mod efficiency;
 pub mod measure;

@@ -29,6 +29,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
 use weekend_bench::author::AuthorProgram;
+use weekend_bench::cxx::{compile, process_seconds};
 use weekend_bench::measure::{cpu_seconds, machine, rmse};
 use weekend_bench::oracle::Recorder;
 use weekend_bench::{cache, efficiency};
@@ -37,45 +38,18 @@ use weekend_bench::{cache, efficiency};
 /// when dropped).
 struct BookProgram(PathBuf);
 
-/// Compiles `src` with `$CXX` (default `c++`) `-O3 -march=native` into the temporary directory
-/// as `name`, or says why it could not.
-fn compile(src: &Path, name: &str) -> Result<PathBuf, String> {
-    let exe = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
-    let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
-    let built = Command::new(&cxx)
-        .args(["-O3", "-march=native", "-o"])
-        .arg(&exe)
-        .arg(src)
-        .status()
-        .map_err(|e| format!("{cxx}: {e}"))?;
-    if !built.success() {
-        return Err(format!("{cxx} failed on {}", src.display()));
-    }
-    Ok(exe)
-}
-
 impl BookProgram {
     /// Compiles it, or says why it could not.
     fn build() -> Result<BookProgram, String> {
         let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference/book_ch07_11.cc");
-        compile(&src, "weekend-book-cover").map(BookProgram)
+        compile(&src, "weekend-book-cover", None).map(BookProgram)
     }
 
     /// The wall seconds it takes for the cover at `width` x `height` and the book's samples.
     fn seconds(&self, width: u32, height: u32) -> Result<f64, String> {
-        let start = Instant::now();
         // It prints every pixel's mean and variance; that text is not wanted here.
-        let ran = Command::new(&self.0)
-            .args(["12", &width.to_string(), &height.to_string()])
-            .args([&SAMPLES.to_string(), "0"])
-            .stdout(Stdio::null())
-            .status();
-        let seconds = start.elapsed().as_secs_f64();
-        match ran {
-            Ok(status) if status.success() => Ok(seconds),
-            Ok(status) => Err(format!("the reference program exited with {status}")),
-            Err(e) => Err(e.to_string()),
-        }
+        let (w, h, s) = (width.to_string(), height.to_string(), SAMPLES.to_string());
+        process_seconds(&self.0, &["12", &w, &h, &s, "0"])
     }
 
     /// Its linear image of the cover at `width` x `height`, `samples` spp, `seed`, and the
@@ -129,18 +103,6 @@ impl Drop for BookProgram {
 /// Rounds of [`side_by_side`].
 const ROUNDS: usize = 3;
 
-/// The wall seconds of a whole process: `exe` with `args`, its standard output discarded.
-fn process_seconds(exe: &Path, args: &[&str]) -> Result<f64, String> {
-    let start = Instant::now();
-    let ran = Command::new(exe).args(args).stdout(Stdio::null()).status();
-    let seconds = start.elapsed().as_secs_f64();
-    match ran {
-        Ok(status) if status.success() => Ok(seconds),
-        Ok(status) => Err(format!("{} exited with {status}", exe.display())),
-        Err(e) => Err(format!("{}: {e}", exe.display())),
-    }
-}
-
 /// The governing figure: at the book's settings, whole processes in turn, [`ROUNDS`] rounds of
 /// the author's own 2016 program (compiled from `src` as the stand-in is, run at its own
 /// settings), the stand-in, and our `ch12-cover` (beside this binary: `cargo build --release
@@ -156,7 +118,7 @@ fn side_by_side(src: &Path, book: Option<&BookProgram>) -> Result<f64, String> {
             ours.display()
         ));
     }
-    let author = compile(src, "weekend-author-cover")?;
+    let author = compile(src, "weekend-author-cover", None)?;
     let picture = std::env::temp_dir().join(format!("weekend-cover-{}.ppm", std::process::id()));
     let picture = picture.to_string_lossy().into_owned();
     println!(

@@ -171,17 +171,10 @@ impl<M> Bvh<M> {
         // No test of the whole tree's box: the root node tests its children's boxes anyway.
         DEFERRED.with_borrow_mut(|[stack, _]| {
             stack.clear();
-            #[cfg(target_arch = "x86_64")]
-            if let Some(narrow) = Narrow::new(ray, t_min) {
-                let mut walk = Walk::new(self.root, ray, narrow, t_min, t_max, stack);
-                // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
-                #[allow(unsafe_code)]
-                unsafe {
-                    self.walk_narrow(&mut walk);
-                }
-                return walk.found();
-            }
-            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            #[cfg(any(
+                target_arch = "x86_64",
+                all(target_arch = "wasm32", target_feature = "simd128")
+            ))]
             if let Some(narrow) = Narrow::new(ray, t_min) {
                 let mut walk = Walk::new(self.root, ray, narrow, t_min, t_max, stack);
                 self.walk_narrow(&mut walk);

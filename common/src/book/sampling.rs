@@ -87,14 +87,22 @@ pub struct Sampler {
 struct Spread {
     sampling: Sampling,
     sample: u32,
-    /// The pixel point's two scrambles, then the lens's two, then the first bounce's two.
-    seeds: [u32; 6],
-    /// Which lens point each sample takes.
-    shuffle: Shuffle,
-    /// Which first-bounce point each sample takes.
-    bounce_shuffle: Shuffle,
+    /// The pixel point's two scrambles.
+    pixel: (u32, u32),
+    /// The lens's point set.
+    lens: Shuffled,
+    /// The first bounce's point set.
+    bounce: Shuffled,
     /// Whether this sample's first-bounce point was taken.
     bounced: bool,
+}
+
+/// A spread point set of the pixel other than its pixel points: its two scrambles, and which of
+/// its points each sample takes, so that it does not pair with the pixel points alike.
+#[derive(Clone, Copy, Debug)]
+struct Shuffled {
+    scrambles: (u32, u32),
+    shuffle: Shuffle,
 }
 
 impl Sampler {
@@ -113,39 +121,37 @@ impl Sampler {
     fn spread(&mut self, sampling: Sampling, s: u32) -> (f64, f64) {
         if s == 0 || self.spread.is_none() {
             let draws: [u64; 4] = std::array::from_fn(|_| self.rng.next_u64());
-            let [a, b, c, d] = draws.map(|n| [n as u32, (n >> 32) as u32]);
+            let [a, b, c, d] = draws.map(|n| (n as u32, (n >> 32) as u32));
             self.spread = Some(Spread {
                 sampling,
                 sample: 0,
-                seeds: [a[0], a[1], b[0], b[1], d[0], d[1]],
-                shuffle: Shuffle::new(c[0]),
-                bounce_shuffle: Shuffle::new(c[1]),
+                pixel: a,
+                lens: Shuffled {
+                    scrambles: b,
+                    shuffle: Shuffle::new(c.0),
+                },
+                bounce: Shuffled {
+                    scrambles: d,
+                    shuffle: Shuffle::new(c.1),
+                },
                 bounced: false,
             });
         }
         let spread = self.spread.as_mut().expect("set above");
         spread.sample = s;
         spread.bounced = false;
-        let [x, y, ..] = spread.seeds;
-        self.spread_point(sampling, s, (x, y))
+        let pixel = spread.pixel;
+        self.spread_point(sampling, s, pixel)
     }
 
     /// A point of the unit disk (z = 0) for the lens: the book's uniform random one, or, where
     /// the sampling spreads its points, one of the pixel's spread lens points, shuffled so that
     /// a pixel point and a lens point do not always pair alike.
     pub fn lens_point(&mut self) -> Vec3 {
-        let Some(Spread {
-            sampling,
-            sample,
-            seeds: [_, _, x, y, _, _],
-            shuffle,
-            ..
-        }) = self.spread
-        else {
+        let Some(spread) = self.spread else {
             return random_in_unit_disk(&mut self.rng);
         };
-        let k = shuffle.apply(sample, sampling.samples());
-        let (u, v) = self.spread_point(sampling, k, (x, y));
+        let (u, v) = self.shuffled_point(spread, spread.lens);
         concentric_disk(u, v)
     }
 
@@ -156,16 +162,15 @@ impl Sampler {
     pub fn first_bounce_direction(&mut self) -> Option<Vec3> {
         let spread = self.spread.as_mut().filter(|s| !s.bounced)?;
         spread.bounced = true;
-        let Spread {
-            sampling,
-            sample,
-            seeds: [.., x, y],
-            bounce_shuffle,
-            ..
-        } = *spread;
-        let k = bounce_shuffle.apply(sample, sampling.samples());
-        let (u, v) = self.spread_point(sampling, k, (x, y));
+        let spread = *spread;
+        let (u, v) = self.shuffled_point(spread, spread.bounce);
         Some(sphere_point(u, v))
+    }
+
+    /// The point of `set` that the current sample of `spread` takes.
+    fn shuffled_point(&mut self, spread: Spread, set: Shuffled) -> (f64, f64) {
+        let k = set.shuffle.apply(spread.sample, spread.sampling.samples());
+        self.spread_point(spread.sampling, k, set.scrambles)
     }
 
     /// Point `k` of the pixel's spread set in [0, 1)²: the Sobol point scrambled by

@@ -97,6 +97,13 @@ impl SamplerArg {
             SamplerArg::Sobol => Sampling::Sobol { samples },
         }
     }
+
+    /// Its name on the command line (`sobol`).
+    #[must_use]
+    pub fn name(self) -> String {
+        clap::ValueEnum::to_possible_value(&self)
+            .map_or_else(String::new, |v| v.get_name().to_owned())
+    }
 }
 
 /// A parser of whole numbers from `lo` to `hi`, refusing anything else in the words every range

@@ -30,18 +30,10 @@ impl<M> Bvh<M> {
             let [sa, sb] = stacks;
             sa.clear();
             sb.clear();
-            #[cfg(target_arch = "x86_64")]
-            if let [Some(na), Some(nb)] = rays.map(|r| Narrow::new(r, t_min)) {
-                let mut a = Walk::new(self.root, rays[0], na, t_min, f64::INFINITY, sa);
-                let mut b = Walk::new(self.root, rays[1], nb, t_min, f64::INFINITY, sb);
-                // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
-                #[allow(unsafe_code)]
-                unsafe {
-                    self.pair_narrow(&mut a, &mut b);
-                }
-                return [a.found(), b.found()];
-            }
-            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            #[cfg(any(
+                target_arch = "x86_64",
+                all(target_arch = "wasm32", target_feature = "simd128")
+            ))]
             if let [Some(na), Some(nb)] = rays.map(|r| Narrow::new(r, t_min)) {
                 let mut a = Walk::new(self.root, rays[0], na, t_min, f64::INFINITY, sa);
                 let mut b = Walk::new(self.root, rays[1], nb, t_min, f64::INFINITY, sb);
@@ -84,19 +76,40 @@ impl<M> Bvh<M> {
         }
     }
 
-    /// [`Bvh::pair`] in `f32`, compiled as [`Bvh::walk_narrow`] is. Not inlined either: inlined
-    /// into the row's loop, the walks measured 1–2 % slower.
+    /// [`Bvh::pair`] in `f32`, compiled as [`Bvh::walk_narrow`] is.
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
+    #[inline(always)]
+    fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
+        // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
+        #[cfg(target_arch = "x86_64")]
+        #[allow(unsafe_code)]
+        unsafe {
+            self.pair_avx2(a, b);
+        }
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        self.pair_simd128(a, b);
+    }
+
+    /// [`Bvh::pair`] compiled for AVX2 and FMA. Not inlined: inlined into the row's loop, the
+    /// walks measured 1–2 % slower.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
-    fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
+    fn pair_avx2<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
         self.pair(a, b);
     }
 
-    /// [`Bvh::pair`] in `f32`, in WebAssembly built with `simd128`.
+    /// [`Bvh::pair`] in WebAssembly built with `simd128`, not inlined as on x86-64.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(never)]
-    fn pair_narrow<'w>(&'w self, a: &mut Walk<'w, '_, M, Narrow>, b: &mut Walk<'w, '_, M, Narrow>) {
+    fn pair_simd128<'w>(
+        &'w self,
+        a: &mut Walk<'w, '_, M, Narrow>,
+        b: &mut Walk<'w, '_, M, Narrow>,
+    ) {
         self.pair(a, b);
     }
 }

@@ -124,17 +124,29 @@ impl<M> Bvh<M> {
         resume(walk)
     }
 
-    /// A walk to its end in `f32`, compiled for AVX2 and FMA so that `Node::enter_narrow`'s
-    /// arithmetic is inlined into it as vector instructions.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    /// A walk to its end in `f32`: on x86-64 compiled for AVX2 and FMA, so that
+    /// `Node::enter_narrow`'s arithmetic is inlined into it as vector instructions; in
+    /// WebAssembly built with `simd128`, as the module is.
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
+    #[inline(always)]
     pub(super) fn walk_narrow<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
+        // SAFETY: a `Narrow` exists only where the processor has AVX2 and FMA.
+        #[cfg(target_arch = "x86_64")]
+        #[allow(unsafe_code)]
+        unsafe {
+            self.walk_avx2(walk);
+        }
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
         while self.step(walk) {}
     }
 
-    /// A walk to its end in `f32`, in WebAssembly built with `simd128`.
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    pub(super) fn walk_narrow<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
+    #[cfg(target_arch = "x86_64")]
+    /// [`Bvh::walk_narrow`] compiled for AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    fn walk_avx2<'w>(&'w self, walk: &mut Walk<'w, '_, M, Narrow>) {
         while self.step(walk) {}
     }
 }
